@@ -80,7 +80,8 @@ CorrectResult correct_image(const CorrectOptions& opt) {
     throw Error(opt.config + ": border value " + std::to_string(core.regs.border) +
                 " does not fit " + pixel_kind_name(kind), Error::kInput);
 
-  const HlsRun run = run_hls_model(img, kind, core.lut, core.regs);
+  const HlsRun run = opt.runner ? opt.runner(img, kind, core.lut, core.regs)
+                                : run_hls_model(img, kind, core.lut, core.regs);
   if (run.lut_words_left != 0 || run.video_beats_left != 0 || run.reads_while_empty != 0)
     throw Error("internal: stream accounting mismatch (LUT left " +
                 std::to_string(run.lut_words_left) + ", video left " +
@@ -100,7 +101,7 @@ CorrectResult correct_image(const CorrectOptions& opt) {
   res.status_names = status_flag_names(run.status.flags);
   res.report = json{{"format", "ldc-correct-report"},
                     {"version", 1},
-                    {"model", "hls"},
+                    {"model", opt.model_name},
                     {"config", opt.config},
                     {"input", opt.input},
                     {"output", opt.output},
@@ -115,11 +116,11 @@ CorrectResult correct_image(const CorrectOptions& opt) {
   std::ostringstream s;
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "ldc correct: %dx%d %s, precision %s, status %s\n"
+                "ldc correct (%s model): %dx%d %s, precision %s, status %s\n"
                 "  pixel error vs f64 reference: max %.3f, mean %.4f, %.3f %% not correctly "
                 "rounded\n"
                 "  LUT coordinate error: max %.5f px, mean %.5f px\n",
-                run.image.cols, run.image.rows, pixel_kind_name(kind).c_str(),
+                opt.model_name.c_str(), run.image.cols, run.image.rows, pixel_kind_name(kind).c_str(),
                 core.config.at("precision").get<std::string>().c_str(), res.status_names.c_str(),
                 px.max_abs, px.mean_abs, 100.0 * px.frac_not_correctly_rounded, coord.max,
                 coord.mean);

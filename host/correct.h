@@ -2,6 +2,7 @@
 // `ldc correct` as a library: image + core.json -> corrected image + error report.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +19,11 @@ struct CorrectOptions {
   std::string input;   ///< input image
   std::string output;  ///< corrected image ("" = do not write)
   std::string report;  ///< JSON report ("" = do not write)
+  /// Which model runs the frame. Empty = run_hls_model. The CLI passes run_rtl_model here for
+  /// `--model rtl` (ldc_host cannot link rtl_model/, which is built on top of it).
+  std::function<HlsRun(const cv::Mat&, PixelKind, const QuantizedLut&, const CoreRegisters&)>
+      runner;
+  std::string model_name = "hls";  ///< recorded in the report
 };
 
 struct CorrectResult {

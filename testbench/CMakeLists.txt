@@ -29,6 +29,14 @@ foreach(src ${LDC_TEST_SOURCES})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The command line end to end (testbench/test_cli.sh): flows, model agreement, bad input.
+foreach(case pipeline bad_lens impossible_model bad_image bad_core)
+  add_test(NAME Cli.${case}
+    COMMAND ${PROJECT_SOURCE_DIR}/testbench/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
+            ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})
+  set_tests_properties(Cli.${case} PROPERTIES TIMEOUT 300)
+endforeach()
+
 if(LDC_BUILD_BENCHMARKS)
   file(GLOB LDC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
   foreach(src ${LDC_BENCH_SOURCES})

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Golden vectors (vectors/): manifest integrity, byte-identical regeneration, and the HLS core
-// reproducing every expected output with zero differing pixels.
+// Golden vectors (vectors/): manifest integrity, byte-identical regeneration, and both the HLS
+// core and the cycle-level RTL model reproducing every expected output with zero differing pixels.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include "file_util.h"
 #include "hls_model.h"
 #include "image_io.h"
+#include "rtl_runner.h"
 #include "sha256.h"
 #include "vectors.h"
 
@@ -66,17 +67,24 @@ TEST(GoldenVectors, RegenerationIsByteIdentical) {
 
 class VectorCase : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(VectorCase, HlsCoreReproducesExpectedOutput) {
-  const fs::path dir = kVectors / GetParam();
+using Runner = HlsRun (*)(const cv::Mat&, PixelKind, const QuantizedLut&, const CoreRegisters&);
+
+// Runs the case through `runner` and compares every sample with expected.hex.
+void expect_case_reproduced(const std::string& name, Runner runner, const char* model) {
+  const fs::path dir = kVectors / name;
   const LoadedCore core = load_core((dir / "core.json").string());
   ASSERT_TRUE(core.pixel.has_value());
   const std::string fmt = pixel_kind_name(*core.pixel);
   const cv::Mat input = read_image((dir / "input.png").string());
-  const HlsRun run = run_hls_model(input, *core.pixel, core.lut, core.regs);
+  const HlsRun run = runner(input, *core.pixel, core.lut, core.regs);
   const cv::Mat want = frame_from_hex(read_file_text((dir / "expected.hex").string()),
                                       core.lut.width, core.lut.height, fmt);
   EXPECT_EQ(run.status.flags & ~(hw::kStatusOutside | hw::kStatusPartialBorder), 0u)
-      << status_flag_names(run.status.flags);
+      << model << ": " << status_flag_names(run.status.flags);
+  EXPECT_EQ(run.lut_words_left, 0u) << model;
+  EXPECT_EQ(run.video_beats_left, 0u) << model;
+  ASSERT_EQ(run.image.size(), want.size()) << model;
+  ASSERT_EQ(run.image.type(), want.type()) << model;
   std::ostringstream first;
   std::size_t bad = 0;
   const int ch = want.channels();
@@ -88,10 +96,24 @@ TEST_P(VectorCase, HlsCoreReproducesExpectedOutput) {
         const int b = want.depth() == CV_16U ? want.ptr<std::uint16_t>(v)[u * ch + c]
                                              : want.ptr<std::uint8_t>(v)[u * ch + c];
         if (a != b && bad++ < 8)
-          first << "  (" << u << "," << v << ") ch" << c << ": core " << a << " expected " << b
-                << "\n";
+          first << "  (" << u << "," << v << ") ch" << c << ": " << model << " " << a
+                << " expected " << b << "\n";
       }
-  EXPECT_EQ(bad, 0u) << GetParam() << ": " << bad << " differing samples; first:\n" << first.str();
+  EXPECT_EQ(bad, 0u) << name << " (" << model << "): " << bad << " differing samples; first:\n"
+                     << first.str();
+}
+
+TEST_P(VectorCase, HlsCoreReproducesExpectedOutput) {
+  expect_case_reproduced(
+      GetParam(),
+      [](const cv::Mat& src, PixelKind kind, const QuantizedLut& lut, const CoreRegisters& regs) {
+        return run_hls_model(src, kind, lut, regs);
+      },
+      "hls");
+}
+
+TEST_P(VectorCase, RtlModelReproducesExpectedOutput) {
+  expect_case_reproduced(GetParam(), run_rtl_model, "rtl");
 }
 
 INSTANTIATE_TEST_SUITE_P(AllCases, VectorCase, ::testing::ValuesIn(case_names()));

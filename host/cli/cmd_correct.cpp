@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// `ldc correct`: one image through the bit-accurate HLS model, with an error report.
+// `ldc correct`: one image through the bit-accurate HLS model (or the cycle-level RTL model),
+// with an error report.
 #include <iostream>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "commands.h"
 #include "correct.h"
 #include "error.h"
+#include "rtl_runner.h"
 
 namespace ldc {
 namespace cli {
@@ -27,11 +29,13 @@ void add_correct_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", a->out, "Corrected image (format from the extension)")->required();
   cmd->add_option("--report", a->report, "Write a JSON report (error statistics, N, L, memory)");
-  cmd->add_option("--model", a->model, "Which model runs the frame: hls")->capture_default_str();
+  cmd->add_option("--model", a->model, "Which model runs the frame: hls (C simulation) or rtl (cycle-level model; same pixels)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hls", "rtl"}));
   cmd->callback([a]() {
-    if (a->model != "hls")
-      throw Error("--model " + a->model + ": this build has only the 'hls' model", Error::kUsage);
     CorrectOptions opt;
+    opt.model_name = a->model;
+    if (a->model == "rtl") opt.runner = run_rtl_model;
     opt.config = a->config;
     opt.input = a->in;
     opt.output = a->out;

@@ -12,9 +12,11 @@ void add_correct_command(CLI::App& app);
 void add_coords_command(CLI::App& app);
 void add_vectors_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
 void add_render_target_command(CLI::App& app);
 // `calibrate` subcommands, each added to the `calibrate` app.
 void add_calibrate_chessboard_command(CLI::App& calibrate);
+void add_calibrate_dots_command(CLI::App& calibrate);
 
 }  // namespace cli
 }  // namespace ldc

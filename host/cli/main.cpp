@@ -19,11 +19,13 @@ int main(int argc, char** argv) {
   ldc::cli::add_coords_command(app);
   ldc::cli::add_vectors_command(app);
   ldc::cli::add_report_command(app);
+  ldc::cli::add_simulate_command(app);
   ldc::cli::add_render_target_command(app);
   CLI::App* calibrate =
       app.add_subcommand("calibrate", "Calibrate a lens from target images -> ldc lens JSON");
   calibrate->require_subcommand(1);
   ldc::cli::add_calibrate_chessboard_command(*calibrate);
+  ldc::cli::add_calibrate_dots_command(*calibrate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: Apache-2.0
+// Runs images through the cycle-level model: the run_hls_model shape, and a timed runner with
+// real video timing, output backpressure and measured statistics.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "hls_model.h"
+#include "lut.h"
+#include "rtl_config.h"
+#include "rtl_stats.h"
+#include "rtl_timing.h"
+
+namespace ldc {
+
+/// Streams `src` and the LUT through the cycle model with no blanking and a ready output and
+/// returns the frame, like run_hls_model (same argument checks, same ldc::Error cases).
+/// status.flags holds the hw::StatusBit bits (the HLS register); status.cycles is the number of
+/// clocks the model ran (from reset to idle). RTL-only bits and timing are in rtl::run_rtl.
+HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
+                     const CoreRegisters& regs);
+
+namespace rtl {
+
+struct RtlRunOptions {
+  VideoTiming timing = back_to_back_timing();  ///< input raster (active size = the image)
+  ReadyPattern out_ready;                      ///< m_axis_video TREADY
+  double lut_valid_probability = 1.0;          ///< s_axis_lut TVALID per clock
+  std::uint32_t lut_seed = 1;
+  RtlParams params;
+  std::string vcd_path;          ///< "" = no trace
+  std::uint64_t max_cycles = 0;  ///< 0 = a bound derived from the geometry and the patterns
+};
+
+struct RtlRunResult {
+  std::vector<cv::Mat> frames;  ///< complete output frames, in order
+  std::uint32_t flags = 0;      ///< STATUS register: hw::StatusBit | rtl::RtlStatusBit
+  CoreStatusHost status;        ///< counters read back over AXI4-Lite (saturated to 32 bits)
+  RtlStats stats;               ///< full-width statistics and high-water marks
+  bool finished = false;        ///< source exhausted and core idle before max_cycles
+  std::uint64_t cycles = 0;     ///< clocks simulated
+  std::uint64_t source_stall_cycles = 0;  ///< clocks the video source held a beat (TREADY low)
+  std::size_t framing_errors = 0;         ///< output framing errors seen by the sink
+  std::size_t lut_words_left = 0;
+  std::size_t video_beats_left = 0;
+};
+
+/// Plays `frames` (each like run_hls_model's src, all the same size) through the model with the
+/// given timing and patterns; the LUT is streamed once per frame. ldc::Error as run_hls_model,
+/// and kUsage if a timed raster's active size differs from the images.
+RtlRunResult run_rtl(const std::vector<cv::Mat>& frames, PixelKind kind, const QuantizedLut& lut,
+                     const CoreRegisters& regs, const RtlRunOptions& options = RtlRunOptions());
+
+/// The OpenCV image type of a pixel format (CV_8UC1, CV_8UC3 or CV_16UC1).
+int image_type_of(PixelKind kind);
+/// ldc::Error (kInput) unless `src` is an image of `kind`'s type, at least 2x2.
+void check_image(const cv::Mat& src, PixelKind kind);
+
+/// The packed border word the core's BORDER register takes for a per-sample value.
+std::uint32_t border_word(PixelKind kind, std::uint32_t sample);
+
+}  // namespace rtl
+}  // namespace ldc

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# The `ldc` command line end to end: the documented flows work, the two models agree through the
+# CLI, and bad input gives the documented exit code and message without touching existing output.
+# Usage: test_cli.sh LDC_BINARY SOURCE_DIR WORK_DIR CASE
+set -uo pipefail
+ldc="$1"; src="$2"; work="$3"; case_name="$4"
+rm -rf "$work"; mkdir -p "$work"
+lens="$src/vectors/demo/left_intrinsics.yml"
+img="$src/vectors/demo/left01.jpg"
+fail() { echo "FAIL: $*"; exit 1; }
+
+# expect_error CODE PATTERN -- command...: the command must exit with CODE and print PATTERN.
+expect_error() {
+  local code="$1" pattern="$2"; shift 3
+  local out rc
+  out="$("$@" 2>&1)"; rc=$?
+  [ "$rc" -eq "$code" ] || fail "expected exit $code, got $rc from: $* -- output: $out"
+  grep -q -- "$pattern" <<<"$out" || fail "expected message matching '$pattern' from: $* -- got: $out"
+  echo "ok: exit $rc, '$pattern'"
+}
+
+generate() { "$ldc" generate --lens "$lens" --out "$work/core" >/dev/null || fail "generate"; }
+
+case "$case_name" in
+  pipeline)
+    generate
+    for f in core.json lut.mem lut.bin; do [ -s "$work/core/$f" ] || fail "generate wrote no $f"; done
+    "$ldc" correct --config "$work/core/core.json" --in "$img" --out "$work/hls.png" \
+      --report "$work/hls.json" || fail "correct --model hls"
+    "$ldc" correct --model rtl --config "$work/core/core.json" --in "$img" --out "$work/rtl.png" \
+      --report "$work/rtl.json" || fail "correct --model rtl"
+    cmp "$work/hls.png" "$work/rtl.png" || fail "hls and rtl outputs differ"
+    grep -q '"model": "rtl"' "$work/rtl.json" || fail "rtl report does not name its model"
+    "$ldc" simulate --config "$work/core/core.json" --timing 640x480p60 --frames 2 --check-hls \
+      --report "$work/sim.json" >"$work/sim.txt" || fail "simulate"
+    grep -q "0 differing samples" "$work/sim.txt" || fail "simulate --check-hls: $(cat "$work/sim.txt")"
+    grep -q '"latency' "$work/sim.json" || fail "simulate report has no latency"
+    # Same recipe, same bytes.
+    "$ldc" generate --lens "$lens" --out "$work/core2" >/dev/null || fail "generate (2)"
+    for f in core.json lut.mem lut.bin; do
+      cmp "$work/core/$f" "$work/core2/$f" || fail "generate is not deterministic: $f"
+    done
+    echo "ok: pipeline"
+    ;;
+  bad_lens)
+    printf '%%YAML:1.0\ncamera_matrix: [1, 2\n' >"$work/broken.yml"
+    mkdir -p "$work/out"; echo keep >"$work/out/core.json"
+    expect_error 3 "broken.yml" -- "$ldc" generate --lens "$work/broken.yml" --out "$work/out"
+    [ "$(cat "$work/out/core.json")" = keep ] || fail "a failed generate overwrote core.json"
+    expect_error 3 "no_such_file.yml" -- "$ldc" generate --lens "$work/no_such_file.yml" --out "$work/o2"
+    ;;
+  impossible_model)
+    # k1 = +2 with k2 = -3 folds inside the frame: refused, with the largest valid radius.
+    cat >"$work/fold.yml" <<'EOF'
+%YAML:1.0
+---
+image_width: 640
+image_height: 480
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 300., 0., 320., 0., 300., 240., 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 5
+   cols: 1
+   dt: d
+   data: [ 2.0, -3.0, 0., 0., 0. ]
+EOF
+    expect_error 4 "radius" -- "$ldc" generate --lens "$work/fold.yml" --out "$work/out"
+    [ ! -e "$work/out/core.json" ] || fail "a refused model left a core.json"
+    ;;
+  bad_image)
+    generate
+    cp "$img" "$work/small.jpg"
+    python3 - "$work/wrong.pgm" <<'EOF' 2>/dev/null || printf 'P5\n32 24\n255\n%0768d' 0 >"$work/wrong.pgm"
+import sys
+open(sys.argv[1], "wb").write(b"P5\n32 24\n255\n" + bytes(32 * 24))
+EOF
+    expect_error 3 "32x24" -- "$ldc" correct --config "$work/core/core.json" --in "$work/wrong.pgm" \
+      --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    printf 'not an image' >"$work/junk.png"
+    expect_error 3 "junk.png" -- "$ldc" correct --config "$work/core/core.json" --in "$work/junk.png" \
+      --out "$work/x.png"
+    expect_error 2 "model" -- "$ldc" correct --model gate-level --config "$work/core/core.json" \
+      --in "$img" --out "$work/x.png"
+    ;;
+  bad_core)
+    generate
+    head -c 100 "$work/core/core.json" >"$work/truncated.json"
+    expect_error 3 "truncated.json" -- "$ldc" correct --config "$work/truncated.json" --in "$img" \
+      --out "$work/x.png"
+    # A ROM that no longer matches its recorded SHA-256 is refused, not run.
+    cp -r "$work/core" "$work/tampered"
+    printf '0' | dd of="$work/tampered/lut.bin" bs=1 seek=1000 conv=notrunc 2>/dev/null
+    expect_error 3 "lut.bin" -- "$ldc" correct --config "$work/tampered/core.json" --in "$img" \
+      --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    expect_error 2 "timing" -- "$ldc" simulate --config "$work/core/core.json" --timing 1080p60
+    ;;
+  *) fail "unknown case $case_name" ;;
+esac
+exit 0
