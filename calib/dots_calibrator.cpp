@@ -121,6 +121,7 @@ nlohmann::json dots_options_json(const DotsCalibrationOptions& o) {
         {"perspective", o.fit.perspective},
         {"refine_iterations", o.fit.refine_iterations}}},
       {"fine_center", o.fine_center},
+      {"discorpy_center", o.discorpy_center},
       {"center", o.center ? nlohmann::json{o.center->x, o.center->y} : nlohmann::json()},
       {"fine", {{"radius", o.fine.radius}, {"step", o.fine.step}, {"min_step", o.fine.min_step}}},
       {"outlier_sigma", o.outlier_sigma},
@@ -167,7 +168,9 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
   double max_radius = 0;
   for (int pass = 0;; ++pass) {
     t = Clock::now();
-    out.coarse_center = options.center ? *options.center : find_center_coarse(out.lines);
+    out.coarse_center = options.center            ? *options.center
+                        : options.discorpy_center ? find_center_coarse_midpoint(out.lines)
+                                                  : find_center_coarse(out.lines);
     center = options.fine_center && !options.center
                  ? find_center_fine(out.lines, out.coarse_center,
                                     max_corner_radius(out.coarse_center, w, h), options.fit, options.fine)
@@ -267,7 +270,10 @@ nlohmann::json dots_report(const DotsCalibration& c, const DotsCalibrationOption
         {"outliers_removed", c.outliers_removed}}},
       {"center", {{"coarse", {c.coarse_center.x, c.coarse_center.y}},
                   {"final", {c.lens.xcenter, c.lens.ycenter}},
-                  {"method", options.center ? "given" : options.fine_center ? "fine" : "coarse"}}},
+                  {"method", options.center            ? "given"
+                             : options.fine_center     ? "fine"
+                             : options.discorpy_center ? "coarse-midpoint (discorpy)"
+                                                       : "coarse"}}},
       {"backward", c.fit.model.backward},
       {"forward", c.fit.model.forward},
       {"forward_max_error_px", c.fit.forward_max_error},

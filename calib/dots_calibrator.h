@@ -25,6 +25,10 @@ struct DotsCalibrationOptions {
   /// coarse (curvature) centre is already at its minimum to < 1 px.
   bool fine_center = false;
   FineCenterOptions fine;
+  /// Coarse centre: the interpolated zero of the curvature (find_center_coarse, the default) or
+  /// discorpy's midpoint of the two lines around its sign change (find_center_coarse_midpoint),
+  /// to reproduce discorpy's centre and compare coefficients with it.
+  bool discorpy_center = false;
   /// A known centre of distortion (px): no search, the coefficients are fitted around it.
   std::optional<cv::Point2d> center;
   /// After a fit, dots whose corrected residual exceeds max(outlier_sigma x robust sigma of their

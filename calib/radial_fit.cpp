@@ -458,6 +458,33 @@ cv::Point2d find_center_coarse(const GroupedLines& lines) {
   return o + cv::Point2d(x, y);
 }
 
+cv::Point2d find_center_coarse_midpoint(const GroupedLines& lines) {
+  double c[2] = {0, 0}, b[2] = {0, 0};
+  for (bool h : {true, false}) {
+    const auto& f = h ? lines.horizontal : lines.vertical;
+    if (f.size() < 3) {
+      std::ostringstream s;
+      s << "centre of distortion: need at least 3 " << family_name(h) << " lines, found " << f.size();
+      throw Error(s.str(), Error::kModel);
+    }
+    const std::vector<Parabola> p = fit_parabolas(f, h, cv::Point2d(0, 0));
+    std::size_t k = 1;
+    while (k < p.size() && (p[k - 1].a > 0) == (p[k].a > 0)) ++k;
+    if (k == p.size()) {
+      std::ostringstream s;
+      s << "centre of distortion: the curvature of the " << family_name(h)
+        << " lines never changes sign (the centre is not inside the target)";
+      throw Error(s.str(), Error::kModel);
+    }
+    c[h ? 0 : 1] = 0.5 * (p[k - 1].c + p[k].c);
+    b[h ? 0 : 1] = 0.5 * (p[k - 1].b + p[k].b);
+  }
+  // y = b0 x + c0 (horizontal family) and x = b1 y + c1 (vertical family), image coordinates.
+  const double det = 1.0 - b[0] * b[1];
+  const double x = (b[1] * c[0] + c[1]) / det;
+  return {x, b[0] * x + c[0]};
+}
+
 RadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, double max_radius,
                      const RadialFitOptions& options) {
   if (options.num_coef < 1 || options.num_coef > 12) {

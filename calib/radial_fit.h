@@ -41,6 +41,13 @@ std::vector<Parabola> fit_parabolas(const std::vector<GridLine>& lines, bool hor
 /// throws ldc::Error(kModel) otherwise or when a family's curvature has no usable trend.
 cv::Point2d find_center_coarse(const GroupedLines& lines);
 
+/// The coarse centre as discorpy's `find_cod_coarse` defines it (for cross-checking its results):
+/// parabolas about the image origin; in each family the first pair of neighbouring lines whose
+/// curvatures differ in sign gives the zero-curvature line as the mean of their intercepts and
+/// slopes (so it is quantized to about half a line spacing); the centre is where the two cross.
+/// Same errors as find_center_coarse, and kModel when a family's curvature never changes sign.
+cv::Point2d find_center_coarse_midpoint(const GroupedLines& lines);
+
 /// Options of fit_radial.
 struct RadialFitOptions {
   int num_coef = 5;          ///< backward coefficients k0..k(num_coef-1)

@@ -308,5 +308,25 @@ TEST(DotsCalibrator, RealDotPattern01MeetsDiscorpyResiduals) {
   EXPECT_TRUE(c.monotonic.ok);
 }
 
+// The acceptance figures in one configuration: discorpy's centre definition reproduces
+// its published centre to 1 px, and the residuals stay within discorpy's published ones.
+TEST(DotsCalibrator, RealDotPattern01DiscorpyCentreWithinOnePixel) {
+  const std::string path = LDC_SOURCE_DIR "/../shared/data/discorpy/dot_pattern_01.jpg";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample data absent: " << path;
+  DotsCalibrationOptions opt;
+  opt.discorpy_center = true;
+  const DotsCalibration c = calibrate_dots_file(path, opt);
+  std::printf("discorpy centre: (%.3f, %.3f); after: hor max %.3f mean %.4f, ver max %.3f mean %.4f px\n",
+              c.lens.xcenter, c.lens.ycenter, c.after.horizontal.all.max, c.after.horizontal.all.mean,
+              c.after.vertical.all.max, c.after.vertical.all.mean);
+  EXPECT_NEAR(c.lens.xcenter, 1252.15, 1.0);
+  EXPECT_NEAR(c.lens.ycenter, 1008.91, 1.0);
+  EXPECT_LE(c.after.horizontal.all.max, 0.46);
+  EXPECT_LE(c.after.vertical.all.max, 0.36);
+  EXPECT_LE(c.after.horizontal.all.mean, 0.096);
+  EXPECT_LE(c.after.vertical.all.mean, 0.068);
+  EXPECT_EQ(dots_report(c, opt)["center"]["method"], "coarse-midpoint (discorpy)");
+}
+
 }  // namespace
 }  // namespace ldc

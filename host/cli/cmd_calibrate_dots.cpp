@@ -101,6 +101,9 @@ void add_calibrate_dots_command(CLI::App& calibrate) {
                          "Parallel, equally spaced ideal lines, as in Vo et al.");
   cmd->add_option("--refine", o.fit.refine_iterations, "Re-estimations of the ideal lines from the corrected dots (0 = Vo's single fit)")
       ->capture_default_str();
+  cmd->add_flag("--discorpy-center", o.discorpy_center,
+                "Coarse centre as discorpy's find_cod_coarse (midpoint of the lines around the curvature "
+                "sign change) instead of the interpolated zero: reproduces discorpy's centre");
   cmd->add_flag("--fine-center", o.fine_center, "Refine the centre by a straightness search around the coarse one");
   cmd->add_option("--fine-radius", o.fine.radius, "Fine search half-window, px")->capture_default_str();
   cmd->add_option_function<std::vector<double>>(
