@@ -17,6 +17,7 @@ void add_render_target_command(CLI::App& app);
 // `calibrate` subcommands, each added to the `calibrate` app.
 void add_calibrate_chessboard_command(CLI::App& calibrate);
 void add_calibrate_dots_command(CLI::App& calibrate);
+void add_calibrate_lines_command(CLI::App& calibrate);
 
 }  // namespace cli
 }  // namespace ldc

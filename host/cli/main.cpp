@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   calibrate->require_subcommand(1);
   ldc::cli::add_calibrate_chessboard_command(*calibrate);
   ldc::cli::add_calibrate_dots_command(*calibrate);
+  ldc::cli::add_calibrate_lines_command(*calibrate);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
