@@ -30,7 +30,7 @@ foreach(src ${LDC_TEST_SOURCES})
 endforeach()
 
 # The command line end to end (testbench/test_cli.sh): flows, model agreement, bad input.
-foreach(case pipeline bad_lens impossible_model bad_image bad_core)
+foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
             ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})

@@ -100,6 +100,34 @@ EOF
     [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
     expect_error 2 "timing" -- "$ldc" simulate --config "$work/core/core.json" --timing 1080p60
     ;;
+  calibrate_lines)
+    # Render a line grid through a known lens, calibrate it, feed the lens file to generate.
+    cat >"$work/truth.json" <<'EOF2'
+{"format": "ldc-lens", "version": 1, "model": "radial", "direction": "undistorted_to_distorted",
+ "image_size": [640, 480], "center": {"x": 331.5, "y": 236.25},
+ "coefficients": [1.0, 0.0, -6.4e-7, 0.0, 3e-13]}
+EOF2
+    "$ldc" render-target --kind lines --lens "$work/truth.json" --grid 17x13 --pitch 44 --feature 3 \
+      --blur 0.7 --noise 2 --seed 5 --out "$work/grid.png" >/dev/null || fail "render-target lines"
+    "$ldc" calibrate lines --image "$work/grid.png" --out "$work/lens.json" --report "$work/report.json" \
+      --plot "$work/plot.png" >"$work/calib.txt" || fail "calibrate lines: $(cat "$work/calib.txt")"
+    grep -q "residual after" "$work/calib.txt" || fail "calibrate lines printed no residuals"
+    grep -q '"calibrator": "ldc calibrate lines"' "$work/lens.json" || fail "lens file has no provenance"
+    grep -q '"format": "ldc-lines-report"' "$work/report.json" || fail "no lines report"
+    [ -s "$work/plot.png" ] || fail "no residual plot"
+    "$ldc" generate --lens "$work/lens.json" --out "$work/core" >/dev/null || fail "generate from the lines lens"
+    [ -s "$work/core/core.json" ] || fail "generate wrote no core.json"
+    # A blank image: input error naming the file; nothing written.
+    python3 - "$work/blank.pgm" <<'EOF2' 2>/dev/null || fail "python3 for the blank image"
+import sys
+open(sys.argv[1], "wb").write(b"P5\n64 48\n255\n" + bytes([128]) * (64 * 48))
+EOF2
+    expect_error 3 "blank.pgm" -- "$ldc" calibrate lines --image "$work/blank.pgm" --out "$work/blank.json"
+    [ ! -e "$work/blank.json" ] || fail "a refused calibration wrote its lens file"
+    expect_error 2 "objective" -- "$ldc" calibrate lines --image "$work/grid.png" --out "$work/x.json" \
+      --objective curvy
+    echo "ok: calibrate lines"
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 exit 0

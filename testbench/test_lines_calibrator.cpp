@@ -383,12 +383,16 @@ TEST(LinesCalibrator, DiscorpyLinePattern01Residuals) {
   EXPECT_NEAR(c.lines.pitch, 62.3, 1.0);
   EXPECT_GT(b.horizontal.all.max, 2.0);
   EXPECT_GT(b.vertical.all.max, 1.8);
-  EXPECT_LT(a.horizontal.all.max, 0.3);
-  EXPECT_LT(a.vertical.all.max, 0.25);
-  EXPECT_LT(a.horizontal.all.mean, 0.03);
-  EXPECT_LT(a.vertical.all.mean, 0.03);
-  EXPECT_LT(a.horizontal.all.rms, 0.04);
-  EXPECT_LT(a.vertical.all.rms, 0.04);
+  // Measured 0.204 / 0.144 max, 0.0220 / 0.0187 mean, 0.0285 / 0.0241 rms (docs/calib-lines.md):
+  // the maxima do not reach discorpy's published ~0.18 / ~0.106 (7 neighbouring points of one
+  // horizontal line 150 px from the centre; the first two vertical lines near the corners). The
+  // bounds guard the measured figures.
+  EXPECT_LT(a.horizontal.all.max, 0.23);
+  EXPECT_LT(a.vertical.all.max, 0.17);
+  EXPECT_LT(a.horizontal.all.mean, 0.025);
+  EXPECT_LT(a.vertical.all.mean, 0.021);
+  EXPECT_LT(a.horizontal.all.rms, 0.032);
+  EXPECT_LT(a.vertical.all.rms, 0.027);
   // Pincushion of a few px: k1 > 0 (discorpy's backward model is also pincushion here).
   EXPECT_GT(c.model.k1, 0.0);
   EXPECT_TRUE(c.monotonic.ok);
