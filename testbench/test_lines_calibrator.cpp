@@ -298,19 +298,30 @@ TEST(LinesExtract, SubPixelPointsOfRenderedGrid) {
   }
 }
 
+ChoModel pincushion() {
+  ChoModel m;
+  m.center = {306.0, 251.5};
+  m.k1 = 4e-7;
+  m.k2 = -1e-13;
+  return m;
+}
+
 TEST(LinesCalibrator, RecoversMapFromRenderedGrid) {
-  const ChoModel truth = barrel();
-  const LensModel lens = cho_to_lens(truth, kWidth, kHeight);
   struct Case {
     const char* name;
+    ChoModel truth;
     double noise, blur;
+    unsigned seed;
   };
-  for (const Case& c : {Case{"clean", 0.0, 0.0}, Case{"noise 2 + blur 0.7", 2.0, 0.7}}) {
+  for (const Case& c : {Case{"barrel, clean", barrel(), 0.0, 0.0, 11},
+                        Case{"barrel, noise 2 + blur 0.7", barrel(), 2.0, 0.7, 11},
+                        Case{"pincushion, noise 2 + blur 0.7", pincushion(), 2.0, 0.7, 12}}) {
+    const LensModel lens = cho_to_lens(c.truth, kWidth, kHeight);
     RenderOptions ro;
     ro.noise_sigma = c.noise;
     ro.blur_sigma = c.blur;
-    ro.seed = 11;
-    const cv::Mat img = render_target(line_grid(truth), lens, kWidth, kHeight, ro);
+    ro.seed = c.seed;
+    const cv::Mat img = render_target(line_grid(c.truth), lens, kWidth, kHeight, ro);
     const LinesCalibration cal = calibrate_lines(img, {}, c.name);
     double rms = 0, worst = 0;
     map_difference(lens, cal.lens, &rms, &worst);
@@ -321,7 +332,7 @@ TEST(LinesCalibrator, RecoversMapFromRenderedGrid) {
     EXPECT_LE(rms, 0.05) << c.name;
     EXPECT_LE(worst, 0.15) << c.name;
     EXPECT_LT(cal.after.horizontal.all.rms, 0.05) << c.name;
-    EXPECT_GT(cal.before.horizontal.all.max, 5.0) << c.name;
+    EXPECT_GT(cal.before.horizontal.all.max, 4.0) << c.name;  // a visible distortion
   }
 }
 
