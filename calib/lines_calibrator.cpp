@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Single line-grid image -> radial lens model (S.-B. Cho's template of straight, parallel, perpendicular lines).
+// Single line-grid image -> radial lens model (S.-B. Cho's template of straight, parallel,
+// perpendicular lines).
 #include "lines_calibrator.h"
 
 #include <algorithm>
@@ -31,7 +32,8 @@ constexpr double kPenalty = 1e100;
 /// Terms of the division-form correction of the initial guess (r_d^2, r_d^4, r_d^6).
 constexpr int kGuessTerms = 3;
 
-/// Smallest undistorted radius where d r_d / d r_u = 1 + 3 k1 r^2 + 5 k2 r^4 reaches 0 (inf if never).
+/// Smallest undistorted radius where d r_d / d r_u = 1 + 3 k1 r^2 + 5 k2 r^4 reaches 0 (inf if
+/// never).
 double fold_radius(double k1, double k2) {
   // 5 k2 t^2 + 3 k1 t + 1 = 0, t = r^2 > 0.
   double t = kInf;
@@ -56,7 +58,8 @@ double fold_radius(double k1, double k2) {
 class ChoInverse {
  public:
   explicit ChoInverse(const ChoModel& m)
-      : m_(m), fold_(fold_radius(m.k1, m.k2)),
+      : m_(m),
+        fold_(fold_radius(m.k1, m.k2)),
         rd_fold_(std::isfinite(fold_) ? cho_distort_radius(m, fold_) : kInf) {}
 
   bool radius(double r_d, double* r_u) const {
@@ -140,7 +143,11 @@ class ChoObjective : public cv::MinProblemSolver::Function {
  public:
   ChoObjective(const GroupedLines& lines, const std::vector<BasePoint>& base_points,
                LinesObjective kind, const ChoModel& origin, double radius, bool fit_center)
-      : lines_(lines), base_points_(base_points), kind_(kind), origin_(origin), radius_(radius),
+      : lines_(lines),
+        base_points_(base_points),
+        kind_(kind),
+        origin_(origin),
+        radius_(radius),
         fit_center_(fit_center) {}
 
   int getDims() const override { return fit_center_ ? 4 : 2; }
@@ -183,7 +190,8 @@ class ChoObjective : public cv::MinProblemSolver::Function {
 };
 
 /// Corrected straightness residual of every point of every line (NaN where it cannot be corrected).
-std::vector<std::vector<double>> corrected_residuals(const std::vector<GridLine>& lines, const ChoModel& m) {
+std::vector<std::vector<double>> corrected_residuals(const std::vector<GridLine>& lines,
+                                                     const ChoModel& m) {
   std::vector<std::vector<double>> out;
   for (const auto& line : lines) {
     std::vector<cv::Point2d> u(line.points.size());
@@ -211,7 +219,8 @@ std::vector<std::vector<double>> corrected_residuals(const std::vector<GridLine>
       }
       // Normal of the total-least-squares line: eigenvector of the smallest eigenvalue.
       const double l = lambda_min(a, b, c);
-      cv::Point2d nrm = std::abs(a - l) > std::abs(c - l) ? cv::Point2d(-b, a - l) : cv::Point2d(c - l, -b);
+      cv::Point2d nrm =
+          std::abs(a - l) > std::abs(c - l) ? cv::Point2d(-b, a - l) : cv::Point2d(c - l, -b);
       const double len = std::hypot(nrm.x, nrm.y);
       nrm = len > 0 ? nrm / len : cv::Point2d(0, 1);
       for (std::size_t i = 0; i < u.size(); ++i) {
@@ -282,12 +291,16 @@ GroupedLines correct_lines(const GroupedLines& lines, const ChoModel& m) {
 }
 
 nlohmann::json family_json(const FamilyResiduals& f, bool detail) {
-  nlohmann::json j = {{"count", f.all.count}, {"max", f.all.max}, {"mean", f.all.mean}, {"rms", f.all.rms}};
+  nlohmann::json j = {
+      {"count", f.all.count}, {"max", f.all.max}, {"mean", f.all.mean}, {"rms", f.all.rms}};
   if (detail) {
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& l : f.lines) {
-      lines.push_back({{"index", l.index}, {"count", l.stats.count}, {"max", l.stats.max},
-                       {"mean", l.stats.mean}, {"rms", l.stats.rms}});
+      lines.push_back({{"index", l.index},
+                       {"count", l.stats.count},
+                       {"max", l.stats.max},
+                       {"mean", l.stats.mean},
+                       {"rms", l.stats.rms}});
     }
     nlohmann::json pts = nlohmann::json::array();
     for (const auto& p : f.points) pts.push_back({p.radius, p.residual});
@@ -298,7 +311,8 @@ nlohmann::json family_json(const FamilyResiduals& f, bool detail) {
 }
 
 nlohmann::json residuals_json(const Residuals& r, bool detail) {
-  return {{"horizontal", family_json(r.horizontal, detail)}, {"vertical", family_json(r.vertical, detail)}};
+  return {{"horizontal", family_json(r.horizontal, detail)},
+          {"vertical", family_json(r.vertical, detail)}};
 }
 
 nlohmann::json cho_json(const ChoModel& m) {
@@ -319,7 +333,8 @@ std::string family_extent(const std::vector<GridLine>& lines, bool horizontal) {
     points += l.points.size();
   }
   std::ostringstream s;
-  s << points << " points at " << (horizontal ? "y" : "x") << " = " << std::lround(lo) << ".." << std::lround(hi);
+  s << points << " points at " << (horizontal ? "y" : "x") << " = " << std::lround(lo) << ".."
+    << std::lround(hi);
   return s.str();
 }
 
@@ -356,7 +371,8 @@ LensModel cho_to_lens(const ChoModel& m, int image_width, int image_height) {
   return lens;
 }
 
-SlopeGuess initial_guess_from_slopes(const GroupedLines& lines, const cv::Point2d& center, double max_radius) {
+SlopeGuess initial_guess_from_slopes(const GroupedLines& lines, const cv::Point2d& center,
+                                     double max_radius) {
   if (!(max_radius > 0)) throw Error("initial guess: max_radius must be > 0", Error::kUsage);
   const double R = max_radius;
   std::vector<std::array<double, kGuessTerms + 1>> rows;
@@ -431,12 +447,14 @@ SlopeGuess initial_guess_from_slopes(const GroupedLines& lines, const cv::Point2
     rhs(k) = rows[i][kGuessTerms];
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
-  if (qr.rank() < kGuessTerms) throw Error("initial guess: the tangent-slope equations are degenerate", Error::kModel);
+  if (qr.rank() < kGuessTerms)
+    throw Error("initial guess: the tangent-slope equations are degenerate", Error::kModel);
   const Eigen::VectorXd c = qr.solve(rhs);
   SlopeGuess g;
   g.equations = static_cast<int>(rows.size());
   g.division.resize(kGuessTerms);
-  for (int j = 0; j < kGuessTerms; ++j) g.division[static_cast<std::size_t>(j)] = c(j) / std::pow(R, 2.0 * (j + 1));
+  for (int j = 0; j < kGuessTerms; ++j)
+    g.division[static_cast<std::size_t>(j)] = c(j) / std::pow(R, 2.0 * (j + 1));
   // Cho's form about the same centre: r_d / r_u - 1 = k1 r_u^2 + k2 r_u^4 (normalized radii),
   // least squares over distorted radii up to max_radius.
   std::vector<std::array<double, 3>> fit;
@@ -552,14 +570,16 @@ double straightness_objective(const GroupedLines& lines, const ChoModel& m, int*
   return sum / count / (ru2 / rd2);
 }
 
-ParallelPerpendicular parallel_perpendicular_objective(const std::vector<BasePoint>& points, const ChoModel& m) {
+ParallelPerpendicular parallel_perpendicular_objective(const std::vector<BasePoint>& points,
+                                                       const ChoModel& m) {
   const ChoInverse inv(m);
   ParallelPerpendicular out;
   double th[3] = {0, 0, 0}, tv[3] = {0, 0, 0}, e2 = 0;
   int n = 0;
   for (const BasePoint& b : points) {
     cv::Point2d l, r, u, d;
-    if (!inv.point(b.left, &l) || !inv.point(b.right, &r) || !inv.point(b.up, &u) || !inv.point(b.down, &d)) {
+    if (!inv.point(b.left, &l) || !inv.point(b.right, &r) || !inv.point(b.up, &u) ||
+        !inv.point(b.down, &d)) {
       ++out.invalid;
       continue;
     }
@@ -606,14 +626,15 @@ LinesObjective parse_lines_objective(const std::string& name) {
 LinesFit fit_cho_model(const GroupedLines& lines, const std::vector<BasePoint>& base_points,
                        const ChoModel& initial, double norm_radius, const LinesFitOptions& o) {
   if (!(norm_radius > 0)) throw Error("lines fit: norm_radius must be > 0", Error::kUsage);
-  auto objective = cv::makePtr<ChoObjective>(lines, base_points, o.objective, initial, norm_radius, o.fit_center);
+  auto objective = cv::makePtr<ChoObjective>(lines, base_points, o.objective, initial, norm_radius,
+                                             o.fit_center);
   LinesFit fit;
   fit.initial = initial;
   fit.objective_initial = objective->value(initial);
   if (!(fit.objective_initial < kPenalty)) {
     throw Error("lines fit: the " + lines_objective_name(o.objective) +
-                    " objective cannot be evaluated at the initial model (" + describe_cho(initial) +
-                    "): it cannot correct every point",
+                    " objective cannot be evaluated at the initial model (" +
+                    describe_cho(initial) + "): it cannot correct every point",
                 Error::kModel);
   }
   objective->set_scale(fit.objective_initial > 0 ? fit.objective_initial : 1.0);
@@ -651,8 +672,9 @@ MonotonicCheck check_cho_model(const ChoModel& m, int width, int height, const s
   const cv::Point2d c = m.center;
   if (!(c.x >= 0 && c.x <= width - 1 && c.y >= 0 && c.y <= height - 1)) {
     std::ostringstream s;
-    s << what << ": the centre of distortion (" << c.x << ", " << c.y << ") is outside the " << width << "x"
-      << height << " image: the lines show no consistent radial distortion (" << describe_cho(m) << ")";
+    s << what << ": the centre of distortion (" << c.x << ", " << c.y << ") is outside the "
+      << width << "x" << height << " image: the lines show no consistent radial distortion ("
+      << describe_cho(m) << ")";
     throw Error(s.str(), Error::kModel);
   }
   const LensModel lens = cho_to_lens(m, width, height);
@@ -665,10 +687,11 @@ MonotonicCheck check_cho_model(const ChoModel& m, int width, int height, const s
   const double fold = fold_radius(m.k1, m.k2);
   const MonotonicCheck mc = check_monotonic(lens, std::isfinite(fold) ? 1.5 * fold : 4.0 * corner);
   std::ostringstream s;
-  s << what << ": the fitted model (" << describe_cho(m) << ") is not monotonic over the image: it folds at "
+  s << what << ": the fitted model (" << describe_cho(m)
+    << ") is not monotonic over the image: it folds at "
     << "undistorted radius " << mc.largest_valid_radius << " px (distorted radius "
-    << cho_distort_radius(m, mc.largest_valid_radius) << " px), but the farthest image corner is " << corner
-    << " px from the centre" << (mc.detail.empty() ? "" : " (" + mc.detail + ")")
+    << cho_distort_radius(m, mc.largest_valid_radius) << " px), but the farthest image corner is "
+    << corner << " px from the centre" << (mc.detail.empty() ? "" : " (" + mc.detail + ")")
     << "; use a target that covers the corners or fix the centre";
   throw Error(s.str(), Error::kModel);
 }
@@ -702,11 +725,13 @@ nlohmann::json lines_options_json(const LinesCalibrationOptions& o) {
       {"min_lines", o.min_lines},
       {"min_base_points", o.min_base_points},
   };
-  j["center"] = o.center ? nlohmann::json::array({o.center->x, o.center->y}) : nlohmann::json("auto");
+  j["center"] =
+      o.center ? nlohmann::json::array({o.center->x, o.center->y}) : nlohmann::json("auto");
   return j;
 }
 
-LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOptions& o, const std::string& source) {
+LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOptions& o,
+                                 const std::string& source) {
   const std::string name = source.empty() ? std::string("line pattern") : source;
   if (image.empty()) throw Error(name + ": empty image", Error::kInput);
   const auto t_start = Clock::now();
@@ -725,9 +750,10 @@ LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOpt
   const auto nv = static_cast<int>(out.lines.vertical.size());
   if (nh < o.min_lines || nv < o.min_lines) {
     std::ostringstream s;
-    s << name << ": found " << nh << " horizontal lines (" << family_extent(out.lines.horizontal, true) << ") and "
-      << nv << " vertical lines (" << family_extent(out.lines.vertical, false) << "), need at least "
-      << o.min_lines << " of each (" << out.extraction.describe() << ")";
+    s << name << ": found " << nh << " horizontal lines ("
+      << family_extent(out.lines.horizontal, true) << ") and " << nv << " vertical lines ("
+      << family_extent(out.lines.vertical, false) << "), need at least " << o.min_lines
+      << " of each (" << out.extraction.describe() << ")";
     throw Error(s.str(), Error::kInput);
   }
 
@@ -788,9 +814,9 @@ LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOpt
     if (static_cast<int>(out.lines.horizontal.size()) < o.min_lines ||
         static_cast<int>(out.lines.vertical.size()) < o.min_lines) {
       std::ostringstream s;
-      s << name << ": after removing " << out.outliers_removed << " outlier points, " << out.lines.horizontal.size()
-        << " horizontal and " << out.lines.vertical.size() << " vertical lines remain, need at least "
-        << o.min_lines << " of each";
+      s << name << ": after removing " << out.outliers_removed << " outlier points, "
+        << out.lines.horizontal.size() << " horizontal and " << out.lines.vertical.size()
+        << " vertical lines remain, need at least " << o.min_lines << " of each";
       throw Error(s.str(), Error::kInput);
     }
   }
@@ -806,34 +832,43 @@ LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOpt
   out.lens = cho_to_lens(out.model, w, h);
   out.lens.provenance = {
       {"calibrator", "ldc calibrate lines"},
-      {"method", "single line-grid image, S.-B. Cho's straight/parallel/perpendicular line template: "
-                 "r_d = r_u (1 + k1 r_u^2 + k2 r_u^4)"},
+      {"method",
+       "single line-grid image, S.-B. Cho's straight/parallel/perpendicular line template: "
+       "r_d = r_u (1 + k1 r_u^2 + k2 r_u^4)"},
       {"source", source},
       {"image", {{"width", w}, {"height", h}}},
       {"settings", lines_options_json(o)},
       {"objective", lines_objective_name(o.fit.objective)},
       {"cho", cho_json(out.model)},
       {"initial_guess", cho_json(out.guess.model)},
-      {"center_start", {{"x", out.start_center.x}, {"y", out.start_center.y}, {"from", out.start_center_source}}},
-      {"lines", {{"horizontal", out.lines.horizontal.size()}, {"vertical", out.lines.vertical.size()},
-                 {"pitch_px", out.lines.pitch}}},
+      {"center_start",
+       {{"x", out.start_center.x}, {"y", out.start_center.y}, {"from", out.start_center_source}}},
+      {"lines",
+       {{"horizontal", out.lines.horizontal.size()},
+        {"vertical", out.lines.vertical.size()},
+        {"pitch_px", out.lines.pitch}}},
       {"base_points", out.base_points.size()},
       {"outliers_removed", out.outliers_removed},
-      {"residuals_px", {{"before", residuals_json(out.before, false)}, {"after", residuals_json(out.after, false)}}},
+      {"residuals_px",
+       {{"before", residuals_json(out.before, false)},
+        {"after", residuals_json(out.after, false)}}},
       {"straightness_rms_px", out.straightness_rms},
-      {"parallel_perpendicular", {{"e", out.parallel.e}, {"e1", out.parallel.e1}, {"e2", out.parallel.e2}}},
+      {"parallel_perpendicular",
+       {{"e", out.parallel.e}, {"e1", out.parallel.e1}, {"e2", out.parallel.e2}}},
   };
   return out;
 }
 
-LinesCalibration calibrate_lines_file(const std::string& path, const LinesCalibrationOptions& options) {
+LinesCalibration calibrate_lines_file(const std::string& path,
+                                      const LinesCalibrationOptions& options) {
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
   } catch (const cv::Exception& e) {
     throw Error(path + ": cannot read the image (" + e.what() + ")", Error::kInput);
   }
-  if (image.empty()) throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
+  if (image.empty())
+    throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
   return calibrate_lines(image, options, path);
 }
 
@@ -842,7 +877,8 @@ nlohmann::json lines_report(const LinesCalibration& c, const LinesCalibrationOpt
   nlohmann::json lines = nlohmann::json::array();
   for (bool horizontal : {true, false}) {
     for (const auto& l : horizontal ? c.lines.horizontal : c.lines.vertical) {
-      lines.push_back({{"family", horizontal ? "horizontal" : "vertical"}, {"index", l.index},
+      lines.push_back({{"family", horizontal ? "horizontal" : "vertical"},
+                       {"index", l.index},
                        {"points", l.points.size()}});
     }
   }
@@ -859,7 +895,8 @@ nlohmann::json lines_report(const LinesCalibration& c, const LinesCalibrationOpt
         {"width_px", e.width},
         {"sigma_px", e.sigma},
         {"step_px", e.step},
-        {"candidates", {{"horizontal", e.candidates_horizontal}, {"vertical", e.candidates_vertical}}},
+        {"candidates",
+         {{"horizontal", e.candidates_horizontal}, {"vertical", e.candidates_vertical}}},
         {"chains", {{"horizontal", e.chains_horizontal}, {"vertical", e.chains_vertical}}},
         {"dropped_short", e.dropped_short},
         {"outliers_removed", e.outliers_removed},
@@ -868,23 +905,33 @@ nlohmann::json lines_report(const LinesCalibration& c, const LinesCalibrationOpt
       {"lines", lines},
       {"outliers_removed", c.outliers_removed},
       {"base_points", c.base_points.size()},
-      {"center", {{"start", {c.start_center.x, c.start_center.y}}, {"start_from", c.start_center_source},
-                  {"final", {c.model.center.x, c.model.center.y}}}},
-      {"initial_guess", {{"model", cho_json(c.guess.model)}, {"division", c.guess.division},
-                         {"equations", c.guess.equations}}},
-      {"fit", {{"objective", lines_objective_name(options.fit.objective)},
-               {"objective_initial", c.fit.objective_initial},
-               {"objective_final", c.fit.objective_final},
-               {"evaluations", c.fit.evaluations},
-               {"runs", c.fit.runs}}},
+      {"center",
+       {{"start", {c.start_center.x, c.start_center.y}},
+        {"start_from", c.start_center_source},
+        {"final", {c.model.center.x, c.model.center.y}}}},
+      {"initial_guess",
+       {{"model", cho_json(c.guess.model)},
+        {"division", c.guess.division},
+        {"equations", c.guess.equations}}},
+      {"fit",
+       {{"objective", lines_objective_name(options.fit.objective)},
+        {"objective_initial", c.fit.objective_initial},
+        {"objective_final", c.fit.objective_final},
+        {"evaluations", c.fit.evaluations},
+        {"runs", c.fit.runs}}},
       {"model", cho_json(c.model)},
       {"radial", c.lens.radial},
       {"monotonic", {{"ok", c.monotonic.ok}, {"max_radius_used_px", c.monotonic.max_radius_used}}},
       {"straightness_rms_px", c.straightness_rms},
-      {"parallel_perpendicular", {{"e", c.parallel.e}, {"e1", c.parallel.e1}, {"e2", c.parallel.e2}}},
-      {"residuals_px", {{"before", residuals_json(c.before, true)}, {"after", residuals_json(c.after, true)}}},
-      {"timing_ms", {{"extract", c.timing.extract}, {"guess", c.timing.guess}, {"fit", c.timing.fit},
-                     {"total", c.timing.total}}},
+      {"parallel_perpendicular",
+       {{"e", c.parallel.e}, {"e1", c.parallel.e1}, {"e2", c.parallel.e2}}},
+      {"residuals_px",
+       {{"before", residuals_json(c.before, true)}, {"after", residuals_json(c.after, true)}}},
+      {"timing_ms",
+       {{"extract", c.timing.extract},
+        {"guess", c.timing.guess},
+        {"fit", c.timing.fit},
+        {"total", c.timing.total}}},
   };
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Single line-grid image -> radial lens model (S.-B. Cho's template of straight, parallel, perpendicular lines).
+// Single line-grid image -> radial lens model (S.-B. Cho's template of straight, parallel,
+// perpendicular lines).
 #pragma once
 
 #include <optional>
@@ -39,9 +40,9 @@ LensModel cho_to_lens(const ChoModel& model, int image_width, int image_height);
 
 /// Result of the linear initial guess.
 struct SlopeGuess {
-  ChoModel model;               ///< k1, k2 converted to Cho's form about the given centre
-  std::vector<double> division; ///< the correction r_u = r_d (1 + sum_j d_j r_d^(2j)), j = 1..3
-  int equations = 0;            ///< tangent-slope equations used
+  ChoModel model;                ///< k1, k2 converted to Cho's form about the given centre
+  std::vector<double> division;  ///< the correction r_u = r_d (1 + sum_j d_j r_d^(2j)), j = 1..3
+  int equations = 0;             ///< tangent-slope equations used
 };
 
 /// Linear closed-form initial guess from tangent slopes. Every line's polynomial (lines_extract)
@@ -77,15 +78,17 @@ std::vector<BasePoint> base_points_from_lines(const GroupedLines& lines, double 
 /// points and by the squared scale change of the correction (RMS radius corrected / distorted),
 /// so that shrinking the image cannot lower it. px^2. `invalid` (optional) counts the points the
 /// model cannot correct (they are left out).
-double straightness_objective(const GroupedLines& lines, const ChoModel& model, int* invalid = nullptr);
+double straightness_objective(const GroupedLines& lines, const ChoModel& model,
+                              int* invalid = nullptr);
 
 /// Value of objective (b).
 struct ParallelPerpendicular {
-  double e = 0;   ///< (e1 + e2) / 2
-  double e1 = 0;  ///< parallelism: mean over the two families of lambda_min of the mean outer
-                  ///< product of the unit chord directions (= mean sin^2 from the family's direction)
-  double e2 = 0;  ///< perpendicularity: mean over base points of cos^2 between the two chords
-  int invalid = 0;///< base points the model cannot correct (left out)
+  double e = 0;  ///< (e1 + e2) / 2
+  /// Parallelism: mean over the two families of lambda_min of the mean outer product of the unit
+  /// chord directions (= mean sin^2 from the family's direction).
+  double e1 = 0;
+  double e2 = 0;    ///< perpendicularity: mean over base points of cos^2 between the two chords
+  int invalid = 0;  ///< base points the model cannot correct (left out)
 };
 
 /// Objective (b), Cho's parallel/perpendicular objective E = (E1 + E2) / 2 on the corrected
@@ -103,19 +106,19 @@ LinesObjective parse_lines_objective(const std::string& name);
 /// Options of the Nelder-Mead refinement (cv::DownhillSolver).
 struct LinesFitOptions {
   LinesObjective objective = LinesObjective::kStraightness;
-  bool fit_center = true;     ///< refine the centre too (else it stays at the initial one)
-  int max_evaluations = 4000; ///< per Nelder-Mead run
-  double tolerance = 1e-10;   ///< simplex size (normalized parameters) and relative objective range
-  int restarts = 4;           ///< re-runs from the best point while they still improve it
+  bool fit_center = true;      ///< refine the centre too (else it stays at the initial one)
+  int max_evaluations = 4000;  ///< per Nelder-Mead run
+  double tolerance = 1e-10;  ///< simplex size (normalized parameters) and relative objective range
+  int restarts = 4;          ///< re-runs from the best point while they still improve it
 };
 
 /// Result of fit_cho_model.
 struct LinesFit {
-  ChoModel initial;           ///< where the refinement started
-  ChoModel model;             ///< the refined model
+  ChoModel initial;                                   ///< where the refinement started
+  ChoModel model;                                     ///< the refined model
   double objective_initial = 0, objective_final = 0;  ///< of the chosen objective
-  int evaluations = 0;        ///< objective evaluations over all runs
-  int runs = 0;               ///< Nelder-Mead runs (1 + restarts used)
+  int evaluations = 0;                                ///< objective evaluations over all runs
+  int runs = 0;                                       ///< Nelder-Mead runs (1 + restarts used)
 };
 
 /// Refines `initial` by Nelder-Mead on the chosen objective: the parameters are k1 R^2, k2 R^4
@@ -123,13 +126,15 @@ struct LinesFit {
 /// simplex is well scaled. `lines` feed objective (a), `base_points` objective (b).
 /// Throws ldc::Error(kModel) if the objective cannot be evaluated at the start.
 LinesFit fit_cho_model(const GroupedLines& lines, const std::vector<BasePoint>& base_points,
-                       const ChoModel& initial, double norm_radius, const LinesFitOptions& options = {});
+                       const ChoModel& initial, double norm_radius,
+                       const LinesFitOptions& options = {});
 
 /// Refuses a model that cannot describe a width x height image: the centre outside the image, or
 /// a model that folds (not monotonic) before the farthest image corner; the message names
 /// `what`, the model and ldc::check_monotonic's largest valid radius. Throws ldc::Error(kModel).
 /// Returns the monotonicity check (over the undistorted radius of the farthest corner).
-MonotonicCheck check_cho_model(const ChoModel& model, int width, int height, const std::string& what);
+MonotonicCheck check_cho_model(const ChoModel& model, int width, int height,
+                               const std::string& what);
 
 /// Everything the line-grid calibration can be told. The defaults work on discorpy's
 /// line_pattern_01.jpg and on rendered grids.
@@ -139,14 +144,14 @@ struct LinesCalibrationOptions {
   /// Initial centre (fixed when !fit.fit_center). Unset: Vo's coarse centre (find_center_coarse)
   /// when it is inside the image, else the image centre.
   std::optional<cv::Point2d> center;
-  double base_offset = 0.5;   ///< up/down positions around base points, in pitches
+  double base_offset = 0.5;  ///< up/down positions around base points, in pitches
   /// After a fit, points whose corrected straightness residual exceeds max(outlier_sigma x robust
   /// sigma, outlier_min_px) are dropped and the fit is repeated (up to outlier_passes times).
   double outlier_sigma = 6.0;
   double outlier_min_px = 0.3;
   int outlier_passes = 2;
-  int min_lines = 3;          ///< fewer lines in either family is an error
-  int min_base_points = 8;    ///< objective (b) needs at least this many base points
+  int min_lines = 3;        ///< fewer lines in either family is an error
+  int min_base_points = 8;  ///< objective (b) needs at least this many base points
 };
 
 /// Stage timings, ms.
@@ -156,14 +161,14 @@ struct LinesTiming {
 
 /// The result: the lens and everything measured on the way (plain data, for reports and tests).
 struct LinesCalibration {
-  LensModel lens;                  ///< kRadial {1, 0, k1, 0, k2}, kUndistortedToDistorted
-  ChoModel model;                  ///< the same, as Cho's model
-  LineExtraction extraction;       ///< as extracted (before the outlier passes)
-  GroupedLines lines;              ///< the points of the final fit
+  LensModel lens;             ///< kRadial {1, 0, k1, 0, k2}, kUndistortedToDistorted
+  ChoModel model;             ///< the same, as Cho's model
+  LineExtraction extraction;  ///< as extracted (before the outlier passes)
+  GroupedLines lines;         ///< the points of the final fit
   std::vector<BasePoint> base_points;
-  cv::Point2d start_center;        ///< initial centre (coarse / image / user)
-  std::string start_center_source; ///< "coarse", "image" or "user"
-  SlopeGuess guess;                ///< linear initial guess at start_center
+  cv::Point2d start_center;         ///< initial centre (coarse / image / user)
+  std::string start_center_source;  ///< "coarse", "image" or "user"
+  SlopeGuess guess;                 ///< linear initial guess at start_center
   LinesFit fit;
   Residuals before;                ///< straightness of the distorted lines
   Residuals after;                 ///< straightness of the corrected lines (about the centre)
@@ -182,7 +187,8 @@ LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOpt
                                  const std::string& source = "");
 
 /// Reads the image (ldc::Error(kInput) naming it if unreadable) and calibrates.
-LinesCalibration calibrate_lines_file(const std::string& path, const LinesCalibrationOptions& options = {});
+LinesCalibration calibrate_lines_file(const std::string& path,
+                                      const LinesCalibrationOptions& options = {});
 
 /// The options as JSON (the "settings" of reports and provenance).
 nlohmann::json lines_options_json(const LinesCalibrationOptions& options);
@@ -192,6 +198,7 @@ constexpr int kLinesReportVersion = 1;
 
 /// Full report (format "ldc-lines-report"): extraction, lines, centre, initial guess, refined
 /// model, both objectives, residuals before/after per family, per line and per point, timings.
-nlohmann::json lines_report(const LinesCalibration& calibration, const LinesCalibrationOptions& options);
+nlohmann::json lines_report(const LinesCalibration& calibration,
+                            const LinesCalibrationOptions& options);
 
 }  // namespace ldc

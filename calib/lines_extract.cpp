@@ -68,9 +68,12 @@ LinePoly fit_line_poly(const std::vector<cv::Point2d>& points, bool horizontal, 
 
 std::string line_polarity_name(LinePolarity polarity) {
   switch (polarity) {
-    case LinePolarity::kDark: return "dark";
-    case LinePolarity::kBright: return "bright";
-    case LinePolarity::kAuto: break;
+    case LinePolarity::kDark:
+      return "dark";
+    case LinePolarity::kBright:
+      return "bright";
+    case LinePolarity::kAuto:
+      break;
   }
   return "auto";
 }
@@ -80,11 +83,10 @@ std::string LineExtraction::describe() const {
   s << line_polarity_name(polarity) << " lines in a " << width_px << "x" << height_px
     << " image, pitch " << pitch_horizontal << " (horizontal) / " << pitch_vertical
     << " (vertical) px, width " << width << " px, ridge sigma " << sigma << " px (along the line "
-    << along_sigma << " px), sampled every "
-    << step << " px; " << candidates_horizontal << " / " << candidates_vertical << " ridge points, "
-    << chains_horizontal << " / " << chains_vertical << " traced chains, " << dropped_short
-    << " short chains dropped, " << outliers_removed << " outlier points removed; "
-    << describe_lines(lines);
+    << along_sigma << " px), sampled every " << step << " px; " << candidates_horizontal << " / "
+    << candidates_vertical << " ridge points, " << chains_horizontal << " / " << chains_vertical
+    << " traced chains, " << dropped_short << " short chains dropped, " << outliers_removed
+    << " outlier points removed; " << describe_lines(lines);
   return s.str();
 }
 
@@ -106,9 +108,9 @@ cv::Mat to_gray_float(const cv::Mat& image) {
   } else if (image.channels() == 1) {
     gray = image;
   } else {
-    throw Error("line extraction: unsupported image with " + std::to_string(image.channels()) +
-                    " channels",
-                Error::kInput);
+    throw Error(
+        "line extraction: unsupported image with " + std::to_string(image.channels()) + " channels",
+        Error::kInput);
   }
   cv::Mat f;
   gray.convertTo(f, CV_32F);
@@ -125,7 +127,8 @@ std::vector<double> percentiles(const cv::Mat& f, const std::vector<double>& qs)
   for (std::size_t i = 0; i < total; i += stride) v.push_back(data[i]);
   std::vector<double> out;
   for (double q : qs) {
-    const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+    const auto k =
+        static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
     out.push_back(v[k]);
   }
@@ -143,7 +146,8 @@ double median_of(std::vector<double> v) {
 /// columns (horizontal lines, down_columns) or along central rows. Averages 3 pixels along the
 /// line against noise. Returns the median run spacing (pitch) and run width; false if there are
 /// fewer than 4 spacings.
-bool measure_runs(const cv::Mat& n0, bool down_columns, double* pitch, double* width, int* profiles) {
+bool measure_runs(const cv::Mat& n0, bool down_columns, double* pitch, double* width,
+                  int* profiles) {
   const int len = down_columns ? n0.rows : n0.cols;
   const int across = down_columns ? n0.cols : n0.rows;
   constexpr int kProfiles = 41;
@@ -398,7 +402,8 @@ void merge_chains(std::vector<Chain>* chains, double tol, double max_join) {
         if (j == i) continue;
         const Candidate& sb = (*chains)[j].front();
         if (sb.s <= ea.s || sb.s - ea.s > max_join) continue;
-        const double e = std::max(std::abs(polys[i].at(sb.s) - sb.a), std::abs(polys[j].at(ea.s) - ea.a));
+        const double e =
+            std::max(std::abs(polys[i].at(sb.s) - sb.a), std::abs(polys[j].at(ea.s) - ea.a));
         if (e < best) {
           best = e;
           best_j = j;
@@ -448,15 +453,17 @@ struct FamilyResult {
   int candidates = 0, chains = 0, dropped = 0, outliers = 0;
 };
 
-FamilyResult extract_family(const cv::Mat& resp, const cv::Mat& prof, const cv::Mat& other, bool horizontal,
-                            double tau, double tau_other, int margin, int exclusion, int fill, double pitch,
-                            const LineExtractOptions& o, double s_ref, double step, double sigma) {
+FamilyResult extract_family(const cv::Mat& resp, const cv::Mat& prof, const cv::Mat& other,
+                            bool horizontal, double tau, double tau_other, int margin,
+                            int exclusion, int fill, double pitch, const LineExtractOptions& o,
+                            double s_ref, double step, double sigma) {
   FamilyResult out;
   // The other family's lines, grown along them by `fill` (their response vanishes inside a
   // saturated crossing, which would leave a hole exactly where it matters) and across them by
   // `exclusion`.
   cv::Mat excluded = other > tau_other;
-  const cv::Mat grow = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * exclusion + 1, 2 * fill + 1));
+  const cv::Mat grow =
+      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * exclusion + 1, 2 * fill + 1));
   cv::dilate(excluded, excluded, grow);
   const auto columns = scan_columns(resp, prof, excluded, tau, margin, step, sigma);
   for (const auto& c : columns) out.candidates += static_cast<int>(c.size());
@@ -488,7 +495,8 @@ FamilyResult extract_family(const cv::Mat& resp, const cv::Mat& prof, const cv::
     LinePoly p = fit_line_poly(pts, true, o.poly_degree);
     kept.push_back({p.at(s_ref), std::move(pts), std::move(p)});
   }
-  std::sort(kept.begin(), kept.end(), [](const Kept& a, const Kept& b) { return a.position < b.position; });
+  std::sort(kept.begin(), kept.end(),
+            [](const Kept& a, const Kept& b) { return a.position < b.position; });
   std::vector<double> positions;
   for (const auto& k : kept) positions.push_back(k.position);
   const std::vector<int> index = index_lines(positions);
@@ -532,9 +540,10 @@ LineExtraction extract_lines(const cv::Mat& image, const LineExtractOptions& o) 
   const double top0 = dark ? -pc[0] : pc[4];
   const double contrast0 = top0 - bg0;
   if (!(contrast0 > 0)) {
-    throw Error("line extraction: the " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
-                    " image has no contrast (median " + std::to_string(pc[2]) + ", " +
-                    line_polarity_name(out.polarity) + " lines expected)",
+    throw Error("line extraction: the " + std::to_string(image.cols) + "x" +
+                    std::to_string(image.rows) + " image has no contrast (median " +
+                    std::to_string(pc[2]) + ", " + line_polarity_name(out.polarity) +
+                    " lines expected)",
                 Error::kInput);
   }
   cv::Mat n0 = (gray - bg0) / contrast0;
@@ -548,9 +557,10 @@ LineExtraction extract_lines(const cv::Mat& image, const LineExtractOptions& o) 
   if (o.pitch_px <= 0 || o.width_px <= 0) {
     if (!ok_h && !ok_v) {
       std::ostringstream s;
-      s << "line extraction: no periodic line pattern found in the " << image.cols << "x" << image.rows
-        << " image (" << line_polarity_name(out.polarity) << " lines; looked for runs of line pixels down "
-        << profiles_h << " central columns and along " << profiles_v
+      s << "line extraction: no periodic line pattern found in the " << image.cols << "x"
+        << image.rows << " image (" << line_polarity_name(out.polarity)
+        << " lines; looked for runs of line pixels down " << profiles_h
+        << " central columns and along " << profiles_v
         << " central rows, fewer than 5 lines each); pass --pitch and --width, or --polarity";
       throw Error(s.str(), Error::kInput);
     }
@@ -596,7 +606,8 @@ LineExtraction extract_lines(const cv::Mat& image, const LineExtractOptions& o) 
   const double tau = o.threshold * bar_response(d2, out.width);
   out.along_sigma = o.along_sigma_px > 0 ? o.along_sigma_px : 2.0 * out.sigma;
   const int margin = static_cast<int>(std::ceil(3.5 * std::max(out.sigma, out.along_sigma))) + 2;
-  const int exclusion = static_cast<int>(std::ceil(o.crossing_margin * std::max(out.sigma, out.along_sigma)));
+  const int exclusion =
+      static_cast<int>(std::ceil(o.crossing_margin * std::max(out.sigma, out.along_sigma)));
   const int fill = static_cast<int>(std::ceil(0.5 * out.width + 2.0 * out.sigma));
 
   // Along-line smoothed intensity, for the sub-pixel centres.
@@ -608,14 +619,14 @@ LineExtraction extract_lines(const cv::Mat& image, const LineExtractOptions& o) 
   cv::sepFilter2D(n, prof_v, CV_32F, delta, ga, cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
 
   // 5-7. Each family, with the vertical one transposed so it runs along x.
-  FamilyResult fh = extract_family(resp_h, prof_h, resp_v, true, tau, tau, margin, exclusion, fill, pitch_h, o,
-                                   0.5 * (image.cols - 1), out.step, out.sigma);
+  FamilyResult fh = extract_family(resp_h, prof_h, resp_v, true, tau, tau, margin, exclusion, fill,
+                                   pitch_h, o, 0.5 * (image.cols - 1), out.step, out.sigma);
   cv::Mat rv_t, rh_t, pv_t;
   cv::transpose(resp_v, rv_t);
   cv::transpose(resp_h, rh_t);
   cv::transpose(prof_v, pv_t);
-  FamilyResult fv = extract_family(rv_t, pv_t, rh_t, false, tau, tau, margin, exclusion, fill, pitch_v, o,
-                                   0.5 * (image.rows - 1), out.step, out.sigma);
+  FamilyResult fv = extract_family(rv_t, pv_t, rh_t, false, tau, tau, margin, exclusion, fill,
+                                   pitch_v, o, 0.5 * (image.rows - 1), out.step, out.sigma);
   out.candidates_horizontal = fh.candidates;
   out.candidates_vertical = fv.candidates;
   out.chains_horizontal = fh.chains;

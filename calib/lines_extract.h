@@ -15,12 +15,13 @@ namespace ldc {
 enum class LinePolarity { kAuto, kDark, kBright };
 
 /// A smooth curve through one line's points: horizontal lines y = f(x), vertical lines x = f(y),
-/// f a least-squares polynomial in t = (s - s_mid) / s_half (s = x or y), so it is well conditioned.
+/// f a least-squares polynomial in t = (s - s_mid) / s_half (s = x or y), so it is well
+/// conditioned.
 struct LinePoly {
   bool horizontal = true;
-  double s_mid = 0, s_half = 1;   ///< normalization of the running coordinate
-  double s_min = 0, s_max = 0;    ///< extent of the points along the running coordinate
-  std::vector<double> coef;       ///< f = sum coef[i] t^i
+  double s_mid = 0, s_half = 1;  ///< normalization of the running coordinate
+  double s_min = 0, s_max = 0;   ///< extent of the points along the running coordinate
+  std::vector<double> coef;      ///< f = sum coef[i] t^i
   /// Across-line coordinate at running coordinate s.
   double at(double s) const;
   /// d(across) / d(running) at s.
@@ -37,20 +38,21 @@ LinePoly fit_line_poly(const std::vector<cv::Point2d>& points, bool horizontal, 
 /// on rendered grids without tuning. Lines must be within about 30 degrees of the image axes.
 struct LineExtractOptions {
   LinePolarity polarity = LinePolarity::kAuto;
-  double pitch_px = 0;          ///< spacing of the lines; 0 = measured from the image
-  double width_px = 0;          ///< line width (full width at half contrast); 0 = measured
-  double sigma_px = 0;          ///< scale of the ridge filter; 0 = 0.4 x width (at least 1)
-  double along_sigma_px = 0;    ///< smoothing along the line for the sub-pixel centre; 0 = 2 sigma
-  double step_px = 0;           ///< spacing of the sampled columns / rows; 0 = pitch / 16 (>= 1)
-  double threshold = 0.3;       ///< ridge response, fraction of the typical line's, to accept a point
-  double crossing_margin = 2.5; ///< points closer than width/2 + margin x max(sigma, along_sigma) to a
-                                ///< crossing line
-                                ///< are skipped (there the other line's edge biases the centre)
-  double max_gap = 1.5;         ///< tracing bridges gaps up to this many pitches
-  double accepted_ratio = 0.5;  ///< lines shorter than this fraction of their family's longest are dropped
-  int min_points = 8;           ///< lines with fewer points are dropped
-  int poly_degree = 5;          ///< per-line polynomial used to reject outlier points
-  double residual_px = 1.0;     ///< points farther than this from their line's polynomial are dropped
+  double pitch_px = 0;        ///< spacing of the lines; 0 = measured from the image
+  double width_px = 0;        ///< line width (full width at half contrast); 0 = measured
+  double sigma_px = 0;        ///< scale of the ridge filter; 0 = 0.4 x width (at least 1)
+  double along_sigma_px = 0;  ///< smoothing along the line for the sub-pixel centre; 0 = 2 sigma
+  double step_px = 0;         ///< spacing of the sampled columns / rows; 0 = pitch / 16 (>= 1)
+  double threshold = 0.3;     ///< ridge response, fraction of the typical line's, to accept a point
+  /// Points closer than width/2 + crossing_margin x max(sigma, along_sigma) to a crossing line
+  /// are skipped (there the other line's edge biases the centre).
+  double crossing_margin = 2.5;
+  double max_gap = 1.5;  ///< tracing bridges gaps up to this many pitches
+  /// Lines shorter than this fraction of their family's longest are dropped.
+  double accepted_ratio = 0.5;
+  int min_points = 8;        ///< lines with fewer points are dropped
+  int poly_degree = 5;       ///< per-line polynomial used to reject outlier points
+  double residual_px = 1.0;  ///< points farther than this from their line's polynomial are dropped
 };
 
 /// What the extraction found (plain data) plus the measured pattern geometry.
@@ -67,8 +69,8 @@ struct LineExtraction {
   double step = 0;              ///< sample spacing used, px
   int candidates_horizontal = 0, candidates_vertical = 0;  ///< ridge points before tracing
   int chains_horizontal = 0, chains_vertical = 0;          ///< traced chains before filtering
-  int dropped_short = 0;        ///< chains dropped as too short
-  int outliers_removed = 0;     ///< points dropped by the per-line polynomial test
+  int dropped_short = 0;                                   ///< chains dropped as too short
+  int outliers_removed = 0;         ///< points dropped by the per-line polynomial test
   int width_px = 0, height_px = 0;  ///< image size
   /// One line for error messages: polarity, pitch, width, candidates, chains, lines.
   std::string describe() const;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Timing of the single-image line-grid calibration (Cho's method) on line_pattern_01 and a rendered grid.
+// Timing of the single-image line-grid calibration (Cho's method) on line_pattern_01 and a rendered
+// grid.
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -30,7 +31,8 @@ void report(benchmark::State& state, const ldc::LinesCalibration& c) {
   state.counters["fit_ms"] = c.timing.fit;
 }
 
-void calibrate(benchmark::State& state, const cv::Mat& img, const ldc::LinesCalibrationOptions& opt) {
+void calibrate(benchmark::State& state, const cv::Mat& img,
+               const ldc::LinesCalibrationOptions& opt) {
   if (img.empty()) {
     state.SkipWithError(("sample image absent: " + kImage).c_str());
     return;
@@ -43,7 +45,9 @@ void calibrate(benchmark::State& state, const cv::Mat& img, const ldc::LinesCali
   report(state, c);
 }
 
-void BM_CalibrateLinePattern01(benchmark::State& state) { calibrate(state, line_pattern_01(), {}); }
+void BM_CalibrateLinePattern01(benchmark::State& state) {
+  calibrate(state, line_pattern_01(), {});
+}
 
 void BM_CalibrateLinePattern01Parallel(benchmark::State& state) {
   ldc::LinesCalibrationOptions opt;
@@ -72,7 +76,8 @@ void BM_CalibrateRenderedGrid640x480(benchmark::State& state) {
   spec.feature_px = 3;
   spec.origin_x = truth.center.x;
   spec.origin_y = truth.center.y;
-  const cv::Mat img = ldc::render_target(spec, ldc::cho_to_lens(truth, 640, 480), 640, 480, ldc::RenderOptions{});
+  const cv::Mat img =
+      ldc::render_target(spec, ldc::cho_to_lens(truth, 640, 480), 640, 480, ldc::RenderOptions{});
   calibrate(state, img, {});
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Tests of the line-grid calibrator (Cho's model): extraction, initial guess, both objectives, maps.
+// Tests of the line-grid calibrator (Cho's model): extraction, initial guess, both objectives,
+// maps.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -184,8 +185,8 @@ struct TrialErrors {
   double k1 = 0, k2 = 0, px = 0;  // RMS over trials
 };
 
-/// Noisy trials per k1: 5 keeps the binary fast; LDC_CHAPTER_TRIALS=N runs more (docs/calib-lines.md
-/// quotes 20).
+/// Noisy trials per k1: 5 keeps the binary fast; LDC_CHAPTER_TRIALS=N runs more
+/// (docs/calib-lines.md quotes 20).
 int chapter_trials() {
   const char* env = std::getenv("LDC_CHAPTER_TRIALS");
   const int n = env ? std::atoi(env) : 0;
@@ -195,10 +196,12 @@ int chapter_trials() {
 TEST(LinesCalibrator, ChapterSyntheticExperimentBothObjectives) {
   const std::uint64_t seed = 20240611;
   std::mt19937_64 rng(seed);
-  std::printf("Cho's synthetic experiment: 640x480, centre known (319.5, 239.5), k2 = 3e-13, pitch 40 px,\n"
-              "base-point offset 10 px, noise sigma per coordinate; seed %llu; errors are RMS over trials;\n"
-              "px = largest difference of the corrected radius over r_d <= 400 px\n",
-              static_cast<unsigned long long>(seed));
+  std::printf(
+      "Cho's synthetic experiment: 640x480, centre known (319.5, 239.5), k2 = 3e-13, pitch 40 px,\n"
+      "base-point offset 10 px, noise sigma per coordinate; seed %llu; errors are RMS over "
+      "trials;\n"
+      "px = largest difference of the corrected radius over r_d <= 400 px\n",
+      static_cast<unsigned long long>(seed));
   std::printf("%9s %5s %6s | %10s %10s %7s | %10s %10s %7s | %10s %7s\n", "k1", "noise", "trials",
               "straight dk1", "dk2", "px", "parallel dk1", "dk2", "px", "guess dk1", "px");
   const double r_max = std::hypot(319.5, 239.5);
@@ -236,8 +239,9 @@ TEST(LinesCalibrator, ChapterSyntheticExperimentBothObjectives) {
         x.k2 = std::sqrt(x.k2);
         x.px = std::sqrt(x.px);
       }
-      std::printf("%9.2e %5.1f %6d | %10.2e %10.2e %7.4f | %10.2e %10.2e %7.4f | %10.2e %7.3f\n", truth.k1, noise,
-                  trials, e[0].k1, e[0].k2, e[0].px, e[1].k1, e[1].k2, e[1].px, e[2].k1, e[2].px);
+      std::printf("%9.2e %5.1f %6d | %10.2e %10.2e %7.4f | %10.2e %10.2e %7.4f | %10.2e %7.3f\n",
+                  truth.k1, noise, trials, e[0].k1, e[0].k2, e[0].px, e[1].k1, e[1].k2, e[1].px,
+                  e[2].k1, e[2].px);
       if (noise == 0) {
         EXPECT_LT(e[0].px, 0.002) << "straight, k1 " << truth.k1;
         EXPECT_LT(e[1].px, 0.002) << "parallel, k1 " << truth.k1;
@@ -291,8 +295,8 @@ TEST(LinesExtract, SubPixelPointsOfRenderedGrid) {
       }
     }
     const double rms = std::sqrt(sq / n);
-    std::printf("%s lines: %d points, error rms %.4f max %.4f px\n", fam == 0 ? "horizontal" : "vertical", n, rms,
-                worst);
+    std::printf("%s lines: %d points, error rms %.4f max %.4f px\n",
+                fam == 0 ? "horizontal" : "vertical", n, rms, worst);
     EXPECT_LT(rms, 0.02);
     EXPECT_LT(worst, 0.08);
   }
@@ -325,10 +329,13 @@ TEST(LinesCalibrator, RecoversMapFromRenderedGrid) {
     const LinesCalibration cal = calibrate_lines(img, {}, c.name);
     double rms = 0, worst = 0;
     map_difference(lens, cal.lens, &rms, &worst);
-    std::printf("%s (noise seed %llu): centre (%.3f, %.3f) k1 %.5g k2 %.5g; residual after rms %.4f / %.4f px; "
-                "map vs truth rms %.4f max %.4f px\n",
-                c.name, static_cast<unsigned long long>(ro.seed), cal.model.center.x, cal.model.center.y,
-                cal.model.k1, cal.model.k2, cal.after.horizontal.all.rms, cal.after.vertical.all.rms, rms, worst);
+    std::printf(
+        "%s (noise seed %llu): centre (%.3f, %.3f) k1 %.5g k2 %.5g; residual after rms %.4f / %.4f "
+        "px; "
+        "map vs truth rms %.4f max %.4f px\n",
+        c.name, static_cast<unsigned long long>(ro.seed), cal.model.center.x, cal.model.center.y,
+        cal.model.k1, cal.model.k2, cal.after.horizontal.all.rms, cal.after.vertical.all.rms, rms,
+        worst);
     EXPECT_LE(rms, 0.05) << c.name;
     EXPECT_LE(worst, 0.15) << c.name;
     EXPECT_LT(cal.after.horizontal.all.rms, 0.05) << c.name;
@@ -345,10 +352,12 @@ TEST(LinesCalibrator, ParallelPerpendicularObjectiveOnRenderedGrid) {
   const LinesCalibration cal = calibrate_lines(img, o, "rendered");
   double rms = 0, worst = 0;
   map_difference(lens, cal.lens, &rms, &worst);
-  std::printf("parallel/perpendicular: %zu base points, centre (%.3f, %.3f) k1 %.5g k2 %.5g, E %.3g; map vs truth "
-              "rms %.4f max %.4f px\n",
-              cal.base_points.size(), cal.model.center.x, cal.model.center.y, cal.model.k1, cal.model.k2,
-              cal.parallel.e, rms, worst);
+  std::printf(
+      "parallel/perpendicular: %zu base points, centre (%.3f, %.3f) k1 %.5g k2 %.5g, E %.3g; map "
+      "vs truth "
+      "rms %.4f max %.4f px\n",
+      cal.base_points.size(), cal.model.center.x, cal.model.center.y, cal.model.k1, cal.model.k2,
+      cal.parallel.e, rms, worst);
   EXPECT_GE(cal.base_points.size(), 100u);
   EXPECT_LE(rms, 0.05);
   EXPECT_LE(worst, 0.15);
@@ -364,30 +373,38 @@ TEST(LinesCalibrator, BinaryImageOfThinLines) {
   const LinesCalibration cal = calibrate_lines(binary, {}, "binary");
   double rms = 0, worst = 0;
   map_difference(lens, cal.lens, &rms, &worst);
-  std::printf("binary: %zu + %zu lines, residual after rms %.4f / %.4f px; map vs truth rms %.4f max %.4f px\n",
-              cal.lines.horizontal.size(), cal.lines.vertical.size(), cal.after.horizontal.all.rms,
-              cal.after.vertical.all.rms, rms, worst);
+  std::printf(
+      "binary: %zu + %zu lines, residual after rms %.4f / %.4f px; map vs truth rms %.4f max %.4f "
+      "px\n",
+      cal.lines.horizontal.size(), cal.lines.vertical.size(), cal.after.horizontal.all.rms,
+      cal.after.vertical.all.rms, rms, worst);
   EXPECT_LE(rms, 0.1);
   EXPECT_LE(worst, 0.3);
 }
 
-std::string real_image() { return LDC_SOURCE_DIR "/../shared/data/discorpy/line_pattern_01.jpg"; }
+std::string real_image() {
+  return LDC_SOURCE_DIR "/../shared/data/discorpy/line_pattern_01.jpg";
+}
 
 TEST(LinesCalibrator, DiscorpyLinePattern01Residuals) {
-  if (!std::filesystem::exists(LDC_SOURCE_DIR "/../shared/data")) GTEST_SKIP() << "no /work/shared/data";
+  if (!std::filesystem::exists(LDC_SOURCE_DIR "/../shared/data"))
+    GTEST_SKIP() << "no /work/shared/data";
   const LinesCalibration c = calibrate_lines_file(real_image());
   std::printf("%s\n", c.extraction.describe().c_str());
-  std::printf("centre (%.2f, %.2f) from %s (%.2f, %.2f); k1 %.6g k2 %.6g\n", c.model.center.x, c.model.center.y,
-              c.start_center_source.c_str(), c.start_center.x, c.start_center.y, c.model.k1, c.model.k2);
+  std::printf("centre (%.2f, %.2f) from %s (%.2f, %.2f); k1 %.6g k2 %.6g\n", c.model.center.x,
+              c.model.center.y, c.start_center_source.c_str(), c.start_center.x, c.start_center.y,
+              c.model.k1, c.model.k2);
   const Residuals& b = c.before;
   const Residuals& a = c.after;
-  std::printf("before: horizontal max %.3f | vertical max %.3f px (discorpy ~2.55 / ~2.15)\n", b.horizontal.all.max,
-              b.vertical.all.max);
-  std::printf("after: horizontal max %.3f mean %.4f rms %.4f | vertical max %.3f mean %.4f rms %.4f px\n"
-              "       (discorpy published ~0.18 / ~0.106 max; re-run 0.156 / 0.126 max, 0.016 / 0.018 mean, "
-              "0.023 / 0.026 rms)\n",
-              a.horizontal.all.max, a.horizontal.all.mean, a.horizontal.all.rms, a.vertical.all.max,
-              a.vertical.all.mean, a.vertical.all.rms);
+  std::printf("before: horizontal max %.3f | vertical max %.3f px (discorpy ~2.55 / ~2.15)\n",
+              b.horizontal.all.max, b.vertical.all.max);
+  std::printf(
+      "after: horizontal max %.3f mean %.4f rms %.4f | vertical max %.3f mean %.4f rms %.4f px\n"
+      "       (discorpy published ~0.18 / ~0.106 max; re-run 0.156 / 0.126 max, 0.016 / 0.018 "
+      "mean, "
+      "0.023 / 0.026 rms)\n",
+      a.horizontal.all.max, a.horizontal.all.mean, a.horizontal.all.rms, a.vertical.all.max,
+      a.vertical.all.mean, a.vertical.all.rms);
   EXPECT_EQ(c.extraction.polarity, LinePolarity::kDark);
   EXPECT_GE(c.lines.horizontal.size(), 33u);
   EXPECT_GE(c.lines.vertical.size(), 39u);
@@ -417,8 +434,9 @@ TEST(LinesCalibrator, DiscorpyLinePattern01Residuals) {
   EXPECT_DOUBLE_EQ(back.radial[2], c.model.k1);
   EXPECT_DOUBLE_EQ(back.xcenter, c.model.center.x);
   EXPECT_EQ(back.provenance.at("calibrator"), "ldc calibrate lines");
-  EXPECT_NEAR(back.provenance.at("residuals_px").at("after").at("horizontal").at("max").get<double>(),
-              a.horizontal.all.max, 1e-12);
+  EXPECT_NEAR(
+      back.provenance.at("residuals_px").at("after").at("horizontal").at("max").get<double>(),
+      a.horizontal.all.max, 1e-12);
   std::filesystem::remove(path);
 }
 
@@ -441,7 +459,8 @@ TEST(LinesCalibrator, TooFewLinesOfOneFamilySaysHowManyAndWhere) {
   const ChoModel truth = barrel();
   TargetSpec spec = line_grid(truth);
   spec.cols = 2;  // two vertical lines
-  const cv::Mat img = render_target(spec, cho_to_lens(truth, kWidth, kHeight), kWidth, kHeight, RenderOptions{});
+  const cv::Mat img =
+      render_target(spec, cho_to_lens(truth, kWidth, kHeight), kWidth, kHeight, RenderOptions{});
   try {
     calibrate_lines(img, {}, "two_columns.png");
     FAIL() << "no error";
@@ -464,7 +483,8 @@ TEST(LinesCalibrator, RefusesCentreOutsideAndFoldingModels) {
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Error::kModel);
-    EXPECT_NE(std::string(e.what()).find("outside the 640x480 image"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside the 640x480 image"), std::string::npos)
+        << e.what();
   }
   // 1 + 3 k1 r^2 = 0 at r = 1 / sqrt(9e-6) = 333.3 px (distorted 222.2 px) < the corner, 400 px.
   ChoModel folding;
