@@ -21,7 +21,8 @@ foreach(hdr ${LDC_HLS_HEADERS})
   file(GENERATE OUTPUT ${src} CONTENT "#include \"${name}.h\"\n#include \"${name}.h\"\n")
   list(APPEND LDC_HLS_SELFCHECK_SOURCES ${src})
 endforeach()
-add_library(ldc_hls_selfcheck OBJECT ${LDC_HLS_SELFCHECK_SOURCES} ldc_top.cpp)
+add_library(ldc_hls_selfcheck OBJECT ${LDC_HLS_SELFCHECK_SOURCES} ldc_top.cpp ldc_top_poly.cpp
+  ldc_top_radial.cpp ldc_top_mesh.cpp)
 # C++14: what Vitis HLS accepts; not ldc::project, which asks for C++17.
 target_link_libraries(ldc_hls_selfcheck PRIVATE ldc_hls ldc_warnings ldc_sanitize)
 set_target_properties(ldc_hls_selfcheck PROPERTIES CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON)

@@ -85,5 +85,171 @@ enum StatusBit : unsigned {
 
 constexpr int kCounterBits = 32;  ///< status counters saturate at 2^32 - 1 (never wrap)
 
+// =============================================================================================
+// Compressed coordinate generators (issue 3). Each generator emits exactly the LUT-word stream
+// LutCore consumes (hw::LutFormat<Precision> coordinates, kOutsideRaw for wholly-outside
+// positions), so the pixel datapath is shared by every mode.
+// Q-format notation: Q{I}.{F} is signed two's complement with I integer bits *including* the sign
+// (ap_fixed<I + F, I>); UQ{I}.{F} is unsigned (ap_ufixed<I + F, I>).
+// =============================================================================================
+
+/// Any F, B within the LutFormat rules (precision sweeps; the two presets above stay the
+/// synthesized defaults).
+template <int kF, int kB = kF>
+struct PrecisionCustom {
+  static constexpr int kCoordFracBits = kF;
+  static constexpr int kWeightBits = kB;
+  static constexpr const char* kName = "custom";
+};
+
+/// ceil(a / b) for a >= 0, b > 0.
+constexpr int ceil_div(long long a, long long b) { return static_cast<int>((a + b - 1) / b); }
+
+/// Estimated DSP48E2 primitives (27 x 18 signed multiplier) of a signed a x b product: both
+/// orientations of splitting the operands into 27- and 18-bit pieces, the cheaper one.
+/// (DSP48E1 is 25 x 18; the estimate is the same for every width in this file's defaults.)
+constexpr int dsp48_multipliers(int a_bits, int b_bits) {
+  return ceil_div(a_bits, 27) * ceil_div(b_bits, 18) < ceil_div(b_bits, 27) * ceil_div(a_bits, 18)
+             ? ceil_div(a_bits, 27) * ceil_div(b_bits, 18)
+             : ceil_div(b_bits, 27) * ceil_div(a_bits, 18);
+}
+
+/// Estimated 18-kbit block RAMs for a depth x width memory: the cheapest of the BRAM18 aspect
+/// ratios 16K x 1, 8K x 2, 4K x 4, 2K x 9, 1K x 18, 512 x 36.
+namespace detail {
+constexpr int bram18_one(long long depth, int width, long long d, int w) {
+  return ceil_div(depth, d) * ceil_div(width, w);
+}
+constexpr int min_int(int a, int b) { return a < b ? a : b; }
+}  // namespace detail
+constexpr int bram18_blocks(long long depth, int width) {
+  return depth <= 0 || width <= 0
+             ? 0
+             : detail::min_int(
+                   detail::min_int(detail::min_int(detail::bram18_one(depth, width, 16384, 1),
+                                                   detail::bram18_one(depth, width, 8192, 2)),
+                                   detail::min_int(detail::bram18_one(depth, width, 4096, 4),
+                                                   detail::bram18_one(depth, width, 2048, 9))),
+                   detail::min_int(detail::bram18_one(depth, width, 1024, 18),
+                                   detail::bram18_one(depth, width, 512, 36)));
+}
+
+static_assert(dsp48_multipliers(27, 18) == 1 && dsp48_multipliers(18, 27) == 1 &&
+                  dsp48_multipliers(25, 25) == 2 && dsp48_multipliers(28, 26) == 2,
+              "DSP48E2 estimate");
+static_assert(bram18_blocks(512, 36) == 1 && bram18_blocks(513, 36) == 2 &&
+                  bram18_blocks(2048, 9) == 1 && bram18_blocks(257, 36) == 1,
+              "BRAM18 estimate");
+
+/// Source coordinates are formed in Q{kGenWideIntBits}.{F}, saturating, before the window test
+/// narrows them to the LUT word: two integer bits more than the LUT so that every position up to
+/// twice the largest frame away is classified (outside) instead of wrapping back inside.
+constexpr int kGenWideIntBits = kLutCoordIntBits + 2;
+
+// ---------------------------------------------------------------------------------------------
+// Radial evaluators (--mode poly, --mode radial): shared front end and back end.
+//   front end, per output pixel (u, v):
+//     du = u - cu                           Q{kDimBits+2}.{kCentreFracBits}  exact
+//     X  = du * gx * 2^-sh_x                Q{kNormIntBits}.{kNormFracBits}  round, saturate
+//     s  = X^2 + Y^2                        UQ{kSIntBits}.{kSFracBits}       round, saturate
+//     s > s_limit  ->  wholly outside (the evaluator is only fitted up to s_limit)
+//   radial scale P(s): Horner polynomial (poly) or interpolated table (radial)
+//   back end:
+//     b1 = 2 X Y, bx = s + 2 X^2, by = s + 2 Y^2   Q{kBasisIntBits}.{kBasisFracBits}  round, sat
+//     dx = X P + q1 b1 + q2 bx,  dy = Y P + q1 by + q2 b1   Q{kDispIntBits}.{kDispFracBits}
+//     x  = ox + Fx dx,  y = oy + Fy dy       Q{kGenWideIntBits}.{F}  round half up, saturate
+// ---------------------------------------------------------------------------------------------
+struct RadialCommonFormat {
+  static constexpr int kCentreIntBits = kDimBits + 1;  ///< cu, cv: Q13.8 output pixels
+  static constexpr int kCentreFracBits = 8;
+  static constexpr int kDeltaIntBits = kDimBits + 2;   ///< du, dv: Q14.8
+  static constexpr int kGainBits = 18;                 ///< gx, gy: UQ1.17 mantissa
+  static constexpr int kShiftBits = 4;                 ///< sh_x, sh_y: 0..15
+  static constexpr int kMaxShift = (1 << kShiftBits) - 1;
+  static constexpr int kNormIntBits = 2;               ///< X, Y: Q2.23, |X| < 2
+  static constexpr int kNormFracBits = 23;
+  static constexpr int kSIntBits = 3;                  ///< s, s_limit: UQ3.24, s < 8
+  static constexpr int kSFracBits = 24;
+  static constexpr int kTangIntBits = 1;               ///< q1, q2: Q1.23 (normalized p1, p2)
+  static constexpr int kTangFracBits = 23;
+  static constexpr int kBasisIntBits = 4;              ///< 2XY, s + 2X^2: Q4.23
+  static constexpr int kBasisFracBits = 23;
+  static constexpr int kDispIntBits = 3;               ///< dx, dy: Q3.23 normalized displacement
+  static constexpr int kDispFracBits = 23;
+  static constexpr int kScaleIntBits = kDimBits + 1;   ///< Fx, Fy: UQ13.11 source px per unit
+  static constexpr int kScaleFracBits = 11;
+  static constexpr int kOffsetIntBits = kDimBits + 2;  ///< ox, oy: Q14.10 source pixels
+  static constexpr int kOffsetFracBits = 10;
+  static constexpr int kRegisterBits = 32;             ///< every field sits in one AXI4-Lite word
+  static_assert(kCentreIntBits + kCentreFracBits <= kRegisterBits, "centre register");
+  static_assert(kSIntBits + kSFracBits <= kRegisterBits, "s_limit register");
+  static_assert(kScaleIntBits + kScaleFracBits <= kRegisterBits, "scale register");
+  static_assert(kOffsetIntBits + kOffsetFracBits <= kRegisterBits, "offset register");
+  static_assert(kTangIntBits + kTangFracBits <= kRegisterBits, "tangential register");
+};
+
+/// --mode poly: P(s) = c0 + c1 s + ... + c_n s^n by Horner's rule, n = kMaxDegree stages in
+/// hardware (a lower degree has zero high coefficients). Coefficients and the Horner accumulator
+/// are Q{kCoefIntBits}.{kCoefFracBits}, rounded and saturated after every stage.
+template <int kCoefFracBits_ = 22, int kMaxDegree_ = 4, bool kTangential_ = true>
+struct PolyFormat : RadialCommonFormat {
+  static constexpr int kCoefIntBits = 4;
+  static constexpr int kCoefFracBits = kCoefFracBits_;
+  static constexpr int kMaxDegree = kMaxDegree_;
+  static constexpr bool kTangential = kTangential_;
+  static_assert(kMaxDegree >= 1 && kMaxDegree <= 8, "polynomial degree 1..8");
+  static_assert(kCoefIntBits + kCoefFracBits <= kRegisterBits, "a coefficient is one register");
+  static_assert(kSIntBits + kSFracBits + kCoefIntBits + kCoefFracBits <= 64,
+                "Horner product must fit the 64-bit emulation");
+};
+using PolyFormatDefault = PolyFormat<>;
+
+/// --mode radial: P(s) from a table of kEntries = 2^kTableLog2 + 1 values at s = k / 2^kTableLog2
+/// (s in [0, 1]; s_limit <= 1), linear interpolation with a UQ0.{kSFracBits - kTableLog2}
+/// fraction. Entries Q{kTableIntBits}.{kTableFracBits}; P is Q{kTableIntBits}.{kTableFracBits+2}.
+template <int kTableFracBits_ = 21, int kTableLog2_ = 8, bool kTangential_ = true>
+struct RadialTableFormat : RadialCommonFormat {
+  static constexpr int kTableIntBits = 3;
+  static constexpr int kTableFracBits = kTableFracBits_;
+  static constexpr int kTableLog2 = kTableLog2_;
+  static constexpr int kEntries = (1 << kTableLog2) + 1;
+  static constexpr int kEntryBits = kTableIntBits + kTableFracBits;
+  static constexpr int kInterpFracBits = kSFracBits - kTableLog2;  ///< t: UQ0.16
+  static constexpr int kPIntBits = kTableIntBits;                  ///< P: Q3.{kTableFracBits+2}
+  static constexpr int kPFracBits = kTableFracBits + 2;
+  static constexpr bool kTangential = kTangential_;
+  static_assert(kTableLog2 >= 2 && kTableLog2 <= 12, "4..4096 table intervals");
+  static_assert(kInterpFracBits >= 1, "s must have bits below the table index");
+  static_assert(kEntryBits <= kRegisterBits, "a table entry is at most one 32-bit word");
+};
+using RadialTableFormatDefault = RadialTableFormat<>;
+
+// ---------------------------------------------------------------------------------------------
+// Mesh generator (--mode mesh): offsets (source - output position) at nodes every 2^m output
+// pixels, m = kMeshMinLog2..kMeshMaxLog2 (runtime register), bilinear interpolation per pixel.
+//   node word: dx bits [B-1:0], dy bits [2B-1:B], each Q{kOffsetIntBits}.{kOffsetFracBits},
+//   B = kOffsetIntBits + kOffsetFracBits; nodes (i, j) at output (i 2^m, j 2^m), row-major,
+//   cols = ((W_out - 1) >> m) + 2, rows = ((H_out - 1) >> m) + 2.
+//   weights: a = (u mod 2^m) 2^(7-m), UQ1.7; interpolation exact, one rounding (half up) to F.
+//   On chip: kBufferRows node rows (two in use, one refilling from the mesh stream).
+// ---------------------------------------------------------------------------------------------
+constexpr int kMeshMinLog2 = 2;
+constexpr int kMeshMaxLog2 = 7;
+template <int kOffsetFracBits_ = 6, int kOffsetIntBits_ = 12>
+struct MeshFormat {
+  static constexpr int kOffsetIntBits = kOffsetIntBits_;
+  static constexpr int kOffsetFracBits = kOffsetFracBits_;
+  static constexpr int kOffsetBits = kOffsetIntBits + kOffsetFracBits;
+  static constexpr int kNodeBits = 2 * kOffsetBits;
+  static constexpr int kWeightFracBits = kMeshMaxLog2;  ///< UQ1.7 interpolation weights
+  static constexpr int kMaxCols = ((kMaxWidth - 1) >> kMeshMinLog2) + 2;
+  static constexpr int kMaxRows = ((kMaxHeight - 1) >> kMeshMinLog2) + 2;
+  static constexpr int kBufferRows = 3;
+  static constexpr int kHalfCols = (kMaxCols + 1) / 2;  ///< words per column-parity bank
+  static_assert(kNodeBits <= 64, "a node is one ap_uint<= 64> word");
+  static_assert(kOffsetIntBits >= 2 && kOffsetFracBits >= 0, "offset format");
+};
+using MeshFormatDefault = MeshFormat<>;
+
 }  // namespace hw
 }  // namespace ldc

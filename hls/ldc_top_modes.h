@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: Apache-2.0
+// Synthesized tops of the compressed modes: coordinate generator -> LutCore in one dataflow region.
+#pragma once
+
+#include "hls_stream.h"
+#include "ldc_mesh_gen.h"
+#include "ldc_poly_gen.h"
+#include "ldc_radial_gen.h"
+#include "ldc_top.h"
+#include "ldc_types.h"
+
+namespace ldc {
+/// The generator variants the tops synthesize (the core is TopCore of ldc_top.h). Change the
+/// format arguments to build other widths; every width follows from ldc_config.h.
+using TopPolyGen = PolyGen<TopPrecision, hw::PolyFormatDefault>;
+using TopRadialGen = RadialGen<TopPrecision, hw::RadialTableFormatDefault>;
+using TopMeshGen = MeshGen<TopPrecision, hw::MeshFormatDefault>;
+/// Depth of the LUT-word FIFO between generator and core. The generator runs ahead of the core
+/// (which reads no LUT word during its first L row periods and, for W_in > W_out, idles part of
+/// every row), so the per-frame start-up of a generator (mesh: 2 x cols clocks of node preload;
+/// radial: kEntries clocks of table load) is hidden whenever L x max(W_in, W_out) exceeds it;
+/// otherwise the core waits on the FIFO for that many clocks once per frame.
+constexpr int kTopLutFifoDepth = 64;
+}  // namespace ldc
+
+/// --mode poly: video in/out on AXI4-Stream, generator and core registers on AXI4-Lite.
+void ldc_top_poly(hls::stream<ldc::TopCore::Beat>& s_video,
+                  hls::stream<ldc::TopCore::Beat>& m_video, const ldc::TopPolyGen::Regs& gen,
+                  const ldc::CoreConfig<ldc::TopPixel>& cfg, ldc::CoreStatus& status);
+
+/// --mode radial: as ldc_top_poly, plus the radial table (AXI4-Lite memory, loaded per frame).
+void ldc_top_radial(
+    hls::stream<ldc::TopCore::Beat>& s_video, hls::stream<ldc::TopCore::Beat>& m_video,
+    const ldc::TopRadialGen::Regs& gen,
+    const ldc::TopRadialGen::Entry table[static_cast<unsigned>(ldc::TopRadialGen::kEntries)],
+    const ldc::CoreConfig<ldc::TopPixel>& cfg, ldc::CoreStatus& status);
+
+/// --mode mesh: mesh nodes on their own AXI4-Stream (s_mesh, row-major, from a DMA or ROM).
+/// gen_flags gets hw::kStatusConfigError when the log2 spacing register is out of range.
+void ldc_top_mesh(hls::stream<ldc::TopCore::Beat>& s_video,
+                  hls::stream<ldc::TopMeshGen::NodeWord>& s_mesh,
+                  hls::stream<ldc::TopCore::Beat>& m_video, const ldc::TopMeshGen::Regs& gen,
+                  const ldc::CoreConfig<ldc::TopPixel>& cfg, ldc::CoreStatus& status,
+                  ap_uint<32>& gen_flags);
