@@ -165,6 +165,7 @@ std::vector<std::string> generate_vectors(const std::string& recipe_path, const 
         req.geometry.width = c.at("out_size").at(0).get<int>();
         req.geometry.height = c.at("out_size").at(1).get<int>();
       }
+      apply_generate_options(c, req);  // mode, mesh spacing, ... (core_config.h)
       GeneratedCore core = build_core(req);
       write_core(core, dir);
 
