@@ -12,6 +12,8 @@ void add_correct_command(CLI::App& app);
 void add_coords_command(CLI::App& app);
 void add_vectors_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);          // cmd_sweep.cpp (issue 3)
+void add_modes_report_command(CLI::App& app);   // cmd_modes_report.cpp (issue 3)
 void add_render_target_command(CLI::App& app);
 // `calibrate` subcommands, each added to the `calibrate` app.
 void add_calibrate_chessboard_command(CLI::App& calibrate);

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   ldc::cli::add_coords_command(app);
   ldc::cli::add_vectors_command(app);
   ldc::cli::add_report_command(app);
+  ldc::cli::add_sweep_command(app);
+  ldc::cli::add_modes_report_command(app);
   ldc::cli::add_render_target_command(app);
   CLI::App* calibrate =
       app.add_subcommand("calibrate", "Calibrate a lens from target images -> ldc lens JSON");
