@@ -186,6 +186,32 @@ TEST(FitPoly, RationalAndDiscorpyModelsAreApproximated) {
   EXPECT_LE(radial_fit(s).report.quantized.stats.max, 1.0 / 64);
 }
 
+TEST(FitMesh, EverySpacingOfTheHardwareIsFittedAndBeatsSampling) {
+  // 320x240 with the 1080p barrel's normalized geometry; m = 2..7 (4..128 px cells).
+  LensModel l;
+  l.kind = LensKind::kBrown;
+  l.image_width = 320;
+  l.image_height = 240;
+  l.camera = CameraMatrix{166.5, 166.5, 159.5, 119.5};
+  l.brown = {-0.3, 0.1, 0, 0, 0, 0, 0, 0};
+  const Scene s = make_scene(l);
+  double previous = 0;
+  for (int m = hw::kMeshMinLog2; m <= hw::kMeshMaxLog2; ++m) {
+    const MeshFit fitted = mesh_fit(s, m, true);
+    const MeshFit sampled = mesh_fit(s, m, false);
+    EXPECT_EQ(fitted.params.log2_spacing, m);
+    EXPECT_EQ(fitted.params.cols, ((320 - 1) >> m) + 2) << "m = " << m;
+    EXPECT_EQ(fitted.params.rows, ((240 - 1) >> m) + 2) << "m = " << m;
+    EXPECT_LT(fitted.report.fit_max, sampled.report.fit_max) << "m = " << m;
+    EXPECT_GT(fitted.report.fit_max, previous) << "m = " << m << ": coarser mesh, larger error";
+    previous = fitted.report.fit_max;
+    // The report is the hardware-equivalent error of the generator's LUT.
+    EXPECT_DOUBLE_EQ(generator_coord_error(s.exact, fitted.lut, s.w, s.h).stats.max,
+                     fitted.report.quantized.stats.max)
+        << "m = " << m;
+  }
+}
+
 TEST(FitMesh, RejectsSpacingOutsideTheHardware) {
   const Scene s = barrel_half();
   MeshFitOptions o;
