@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 
 #include "core_config.h"
@@ -122,11 +121,24 @@ TEST(Regmap, JsonRoundTripAndStrictReader) {
 }
 
 /// Every "#define NAME VALUE" of a C header.
+// Plain string scanning (std::regex trips GCC 12 -Wmaybe-uninitialized in the sanitizer build).
 std::map<std::string, std::uint64_t> defines(const std::string& text) {
   std::map<std::string, std::uint64_t> d;
-  const std::regex re("#define (\\w+) (0x[0-9a-f]+|[0-9]+)u");
-  for (std::sregex_iterator it(text.begin(), text.end(), re), end; it != end; ++it)
-    d[(*it)[1]] = std::stoull((*it)[2], nullptr, 0);
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream t(line);
+    std::string directive, name, value, rest;
+    if (!(t >> directive >> name >> value) || directive != "#define" || (t >> rest)) continue;
+    if (value.size() < 2 || value.back() != 'u') continue;
+    value.pop_back();
+    const bool hex = value.rfind("0x", 0) == 0;
+    const std::string digits = hex ? value.substr(2) : value;
+    if (digits.empty() ||
+        digits.find_first_not_of(hex ? "0123456789abcdef" : "0123456789") != std::string::npos)
+      continue;
+    d[name] = std::stoull(digits, nullptr, hex ? 16 : 10);
+  }
   return d;
 }
 
@@ -203,10 +215,20 @@ std::vector<std::uint64_t> c_array_words(const std::string& text) {
   std::vector<std::uint64_t> w;
   const std::size_t open = text.find("] = {");
   const std::size_t close = text.find("};", open);
-  const std::regex re("0x([0-9a-f]+)(ull|u)?,");
   const std::string body = text.substr(open, close - open);
-  for (std::sregex_iterator it(body.begin(), body.end(), re), end; it != end; ++it)
-    w.push_back(std::stoull((*it)[1], nullptr, 16));
+  // Every "0x<hex>[u|ull]," entry.
+  for (std::size_t at = body.find("0x"); at != std::string::npos; at = body.find("0x", at)) {
+    const std::size_t first = at + 2;
+    std::size_t end = body.find_first_not_of("0123456789abcdef", first);
+    if (end == std::string::npos || end == first) break;
+    const std::string digits = body.substr(first, end - first);
+    if (body.compare(end, 3, "ull") == 0)
+      end += 3;
+    else if (body.compare(end, 1, "u") == 0)
+      end += 1;
+    if (end < body.size() && body[end] == ',') w.push_back(std::stoull(digits, nullptr, 16));
+    at = end;
+  }
   return w;
 }
 
