@@ -14,6 +14,11 @@
 namespace ldc {
 namespace rtl {
 
+/// Where the core's per-pixel coordinates come from (a build parameter, like the HLS tops):
+/// the s_axis_lut stream, or a cycle-level generator (rtl_coord_gen.h) from registers, the
+/// radial table RAM, or the s_axis_mesh node stream.
+enum class CoordSource : std::uint8_t { kLutStream, kPoly, kRadial, kMesh };
+
 /// Build-time parameters of the RTL (Verilog `parameter`s): the depth of every RAM and FIFO.
 /// The defaults are the sizes the timing tests justify (docs/rtl-model.md, "FIFO sizing").
 struct RtlParams {
@@ -21,6 +26,7 @@ struct RtlParams {
   int lut_fifo_depth = 16;               ///< LUT prefetch FIFO, words (>= 1)
   int out_fifo_depth = 8;                ///< output skid FIFO, beats (>= kMinOutFifoDepth for II = 1)
   int frame_fifo_depth = 2;              ///< frame descriptors in flight (input ahead of output)
+  CoordSource coord_source = CoordSource::kLutStream;  ///< LUT stream or generator block
 };
 
 /// Clocks from the bank-read issue of a pixel to its beat on m_axis_video (registers S2, S3, S4
@@ -43,12 +49,15 @@ enum RtlStatusBit : std::uint32_t {
   /// current row period (output backpressure, a line period shorter than out_width, or a full
   /// frame FIFO). Never set with real video timing and a ready output.
   kStatusInputStalled = 1u << 10,
+  /// Mesh generator: the issue stage was starved of coordinates while the generator waited for
+  /// mesh nodes (s_axis_mesh did not keep up). Counted in MESH_UNDERRUN (clocks).
+  kStatusMeshUnderrun = 1u << 11,
 };
 
 /// The bits of hw::StatusBit: the status register of the HLS core.
 constexpr std::uint32_t kHlsStatusBits = 0xFFu;
 /// All status bits the RTL can raise.
-constexpr std::uint32_t kAllStatusBits = 0x7FFu;
+constexpr std::uint32_t kAllStatusBits = 0xFFFu;
 /// Bits that describe the map rather than a fault (the same split as `ldc correct`).
 constexpr std::uint32_t kInformativeStatusBits =
     hw::kStatusOutside | hw::kStatusPartialBorder;
@@ -101,6 +110,18 @@ constexpr std::uint32_t kRegLineRowsHwm = 0x0C8;    ///< max rows from oldest re
 constexpr std::uint32_t kRegLutFifoHwm = 0x0CC;
 constexpr std::uint32_t kRegOutFifoHwm = 0x0D0;
 constexpr std::uint32_t kRegFrameFifoHwm = 0x0D4;
+constexpr std::uint32_t kRegMeshRowsHwm = 0x0D8;    ///< max mesh node rows buffered ahead (0..3)
+constexpr std::uint32_t kRegGenLatency = 0x0DC;     ///< generator pipeline depth, clocks (0: LUT)
+constexpr std::uint32_t kRegMeshUnderrun = 0x0B4;   ///< clocks the issue stage starved on mesh nodes
+constexpr std::uint32_t kRegMeshNodeWait = 0x0B8;   ///< clocks the mesh generator waited for nodes
+constexpr std::uint32_t kRegMeshNodes = 0x0BC;      ///< s_axis_mesh handshakes
+/// Generator registers (shadow, rw): the fields of host/regmap.h after the seven core fields, in
+/// map order, one raw word each; the active copy of kRegGenBase + k is at kRegGenActiveBase + k.
+constexpr std::uint32_t kRegGenBase = 0x100;
+constexpr std::uint32_t kRegGenActiveBase = 0x200;
+constexpr int kMaxGenRegs = 64;
+/// Radial table (shadow, rw): entry k at kRegTableBase + 4k (as host/regmap.h kRegmapMemoryBase).
+constexpr std::uint32_t kRegTableBase = 0x1000;
 
 constexpr std::uint32_t kControlEnable = 1u << 0;
 constexpr std::uint32_t kControlCommit = 1u << 1;

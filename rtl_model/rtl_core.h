@@ -45,6 +45,7 @@
 #include "ldc_config.h"
 #include "ldc_types.h"
 #include "rtl_config.h"
+#include "rtl_coord_gen.h"
 #include "rtl_datapath.h"
 #include "rtl_ram.h"
 #include "rtl_stats.h"
@@ -78,6 +79,11 @@ class RtlCore {
   std::uint8_t s_axis_lut_tvalid = 0;  ///< in
   std::uint8_t s_axis_lut_tready = 0;  ///< out: LUT prefetch FIFO not full
   LutData s_axis_lut_tdata = 0;        ///< in: x = [B-1:0], y = [2B-1:B], Q{I}.{F} each
+
+  // ---- s_axis_mesh: mesh node stream (coord_source kMesh), row-major, refills the node rows ----
+  std::uint8_t s_axis_mesh_tvalid = 0;  ///< in
+  std::uint8_t s_axis_mesh_tready = 0;  ///< out: the next node row's buffer slot is free
+  std::uint64_t s_axis_mesh_tdata = 0;  ///< in: dx = [17:0], dy = [35:18], Q12.6 each
 
   // ---- m_axis_video: AXI4-Stream video master ----
   std::uint8_t m_axis_video_tvalid = 0;  ///< out
@@ -124,6 +130,7 @@ class RtlCore {
     s.line_period = p_meas_;
     s.lut_fifo_hwm = lut_fifo_.high_water();
     s.out_fifo_hwm = out_fifo_.high_water();
+    s.gen_latency = gen_.latency();
     return s;
   }
   std::uint32_t status_flags() const { return flags_; }
@@ -132,7 +139,8 @@ class RtlCore {
   /// No frame open or in flight, nothing buffered in the pipeline or the output FIFO.
   bool idle() const {
     return !in_frame_open_ && !hold_valid_ && fr_count_ == 0 && !push_pending_ && !s0_.valid &&
-           !s1_.valid && !s2_.valid && !s3_.valid && !s4_.valid && out_fifo_.empty();
+           !s1_.valid && !s2_.valid && !s3_.valid && !s4_.valid && out_fifo_.empty() &&
+           gen_.idle();
   }
 
  private:
@@ -140,6 +148,7 @@ class RtlCore {
   struct Config {
     int in_w = 0, in_h = 0, out_w = 0, out_h = 0, rows = 0, lat = 0;
     std::uint32_t border = 0;  ///< packed word
+    GenRegWords gen;           ///< generator registers and radial table (empty for the LUT)
   };
   /// A frame in flight: its configuration travels with it, so frames with different settings
   /// can overlap in the pipeline.
@@ -243,6 +252,7 @@ class RtlCore {
     return f.base + iss_v_ + f.cfg.lat <= t;
   }
   void output_step(std::int64_t t_next, bool lut_acc, bool out_acc);
+  void generator_step(bool room, std::int64_t t_next);
   void decode();
   void issue(std::int64_t t);
   /// One tap: the read port of RAM (row parity rp, column parity col & 1).
@@ -306,16 +316,20 @@ class RtlCore {
   bool push_pending_ = false;    ///< frame descriptor written at the end of the clock
   Frame pending_frame_;
 
+  bool mesh_acc_ = false;  ///< s_axis_mesh handshake at this edge
+
   // Frame descriptor FIFO (ring), fetch and issue positions.
   std::array<Frame, kMaxFrameFifoDepth> frames_{};
   int fr_head_ = 0, fr_count_ = 0;
   int fetch_off_ = 0, fetch_u_ = 0, fetch_v_ = 0;  ///< next LUT word: frame (offset), pixel
   int iss_u_ = 0, iss_v_ = 0;                      ///< next pixel to issue (head frame)
+  int gen_off_ = 0;                                ///< frames the generator has started (from head)
   std::array<std::uint64_t, 16> sof_cycle_of_{};   ///< by frame id mod 16
 
   // Pipeline.
   Fifo<LutData> lut_fifo_;
   Fifo<OutBeat> out_fifo_;
+  CoordGen<Precision> gen_;  ///< coordinate generator (idle when coord_source is kLutStream)
   S0Reg s0_;
   S1Reg s1_;
   S2Reg s2_;
@@ -340,7 +354,8 @@ template <class Px, class P>
 RtlCore<Px, P>::RtlCore(const RtlParams& params)
     : params_(params),
       lut_fifo_("lut_fifo", params.lut_fifo_depth),
-      out_fifo_("out_fifo", params.out_fifo_depth) {
+      out_fifo_("out_fifo", params.out_fifo_depth),
+      gen_(params.coord_source) {
   if (params.max_line_rows < 2)
     throw std::invalid_argument("RtlParams::max_line_rows must be >= 2");
   if (params.frame_fifo_depth < 1 || params.frame_fifo_depth > kMaxFrameFifoDepth)
@@ -356,6 +371,8 @@ RtlCore<Px, P>::RtlCore(const RtlParams& params)
     tag_row_[rp].assign(half_rows_, -1);
     tag_cols_[rp].assign(half_rows_, 0);
   }
+  shadow_.gen.fields.assign(static_cast<std::size_t>(gen_.field_count()), 0u);
+  shadow_.gen.table.assign(static_cast<std::size_t>(gen_.table_entries()), 0u);
   reset_state();
   drive_outputs();
 }
@@ -367,7 +384,16 @@ void RtlCore<Px, P>::reset_state() {
     std::fill(tag_row_[rp].begin(), tag_row_[rp].end(), -1);
     std::fill(tag_cols_[rp].begin(), tag_cols_[rp].end(), 0);
   }
-  shadow_ = active_ = Config();
+  {
+    const std::size_t nf = static_cast<std::size_t>(gen_.field_count());
+    const std::size_t nt = static_cast<std::size_t>(gen_.table_entries());
+    shadow_ = active_ = Config();
+    shadow_.gen.fields.assign(nf, 0u);
+    shadow_.gen.table.assign(nt, 0u);
+    active_.gen = shadow_.gen;
+  }
+  gen_.reset();
+  gen_off_ = 0;
   enable_ = commit_pending_ = false;
   flags_ = 0;
   aw_full_ = w_full_ = b_valid_ = r_valid_ = false;
@@ -404,6 +430,7 @@ void RtlCore<Px, P>::tick() {
   // Handshakes at this edge: both sides saw the registered outputs of the previous edge.
   const bool in_acc = s_axis_video_tvalid && s_axis_video_tready;
   const bool lut_acc = s_axis_lut_tvalid && s_axis_lut_tready;
+  mesh_acc_ = s_axis_mesh_tvalid && s_axis_mesh_tready;
   const bool out_acc = m_axis_video_tvalid && m_axis_video_tready;
   observe_ports();
   axil_step();
@@ -445,7 +472,9 @@ void RtlCore<Px, P>::observe_ports() {
 template <class Px, class P>
 void RtlCore<Px, P>::drive_outputs() {
   s_axis_video_tready = (enable_ && !hold_valid_) ? 1 : 0;
-  s_axis_lut_tready = lut_fifo_.full() ? 0 : 1;
+  s_axis_lut_tready =
+      (params_.coord_source == CoordSource::kLutStream && !lut_fifo_.full()) ? 1 : 0;
+  s_axis_mesh_tready = gen_.mesh_ready() ? 1 : 0;
   if (out_fifo_.empty()) {
     m_axis_video_tvalid = 0;
   } else {
@@ -513,6 +542,14 @@ std::uint32_t RtlCore<Px, P>::reg_read(std::uint32_t addr, std::uint8_t& resp) c
       return cfg_field(shadow_, (addr - kRegInWidth) / 4u);
     if (addr >= kRegActiveBase && addr < kRegActiveBase + 4u * kConfigRegs)
       return cfg_field(active_, (addr - kRegActiveBase) / 4u);
+    const std::uint32_t n_gen = static_cast<std::uint32_t>(shadow_.gen.fields.size());
+    const std::uint32_t n_tab = static_cast<std::uint32_t>(shadow_.gen.table.size());
+    if (addr >= kRegGenBase && addr < kRegGenBase + 4u * n_gen)
+      return shadow_.gen.fields[(addr - kRegGenBase) / 4u];
+    if (addr >= kRegGenActiveBase && addr < kRegGenActiveBase + 4u * n_gen)
+      return active_.gen.fields[(addr - kRegGenActiveBase) / 4u];
+    if (addr >= kRegTableBase && addr < kRegTableBase + 4u * n_tab)
+      return shadow_.gen.table[(addr - kRegTableBase) / 4u];
     switch (addr) {
       case kRegControl: return (enable_ ? kControlEnable : 0u) | (commit_pending_ ? kControlCommit : 0u);
       case kRegStatus: return flags_;
@@ -543,6 +580,11 @@ std::uint32_t RtlCore<Px, P>::reg_read(std::uint32_t addr, std::uint8_t& resp) c
       case kRegLutFifoHwm: return static_cast<std::uint32_t>(lut_fifo_.high_water());
       case kRegOutFifoHwm: return static_cast<std::uint32_t>(out_fifo_.high_water());
       case kRegFrameFifoHwm: return static_cast<std::uint32_t>(stats_.frame_fifo_hwm);
+      case kRegMeshRowsHwm: return static_cast<std::uint32_t>(stats_.mesh_rows_hwm);
+      case kRegGenLatency: return static_cast<std::uint32_t>(gen_.latency());
+      case kRegMeshUnderrun: return sat(stats_.mesh_underrun_cycles);
+      case kRegMeshNodeWait: return sat(stats_.mesh_node_wait_cycles);
+      case kRegMeshNodes: return sat(stats_.mesh_nodes);
       default: break;
     }
   }
@@ -572,6 +614,18 @@ std::uint8_t RtlCore<Px, P>::reg_write(std::uint32_t addr, std::uint32_t data, s
       case 5: c.lat = static_cast<int>(merge(static_cast<std::uint32_t>(c.lat)) & kDimMask); break;
       default: c.border = merge(c.border) & kWordMask; break;
     }
+    return kRespOkay;
+  }
+  const std::uint32_t n_gen = static_cast<std::uint32_t>(shadow_.gen.fields.size());
+  const std::uint32_t n_tab = static_cast<std::uint32_t>(shadow_.gen.table.size());
+  if (addr >= kRegGenBase && addr < kRegGenBase + 4u * n_gen) {
+    std::uint32_t& f = shadow_.gen.fields[(addr - kRegGenBase) / 4u];
+    f = merge(f);
+    return kRespOkay;
+  }
+  if (addr >= kRegTableBase && addr < kRegTableBase + 4u * n_tab) {
+    std::uint32_t& e = shadow_.gen.table[(addr - kRegTableBase) / 4u];
+    e = merge(e);
     return kRespOkay;
   }
   if (addr == kRegControl) {
@@ -844,6 +898,7 @@ void RtlCore<Px, P>::write_pixel(int col, Word value) {
 
 template <class Px, class P>
 void RtlCore<Px, P>::output_step(std::int64_t t_next, bool lut_acc, bool out_acc) {
+  const bool gen_room = !lut_fifo_.full();  // registered "not full", as s_axis_lut_tready
   // Credit: one free output FIFO entry per beat in flight behind the issue stage.
   const int in_flight = (s2_.valid ? 1 : 0) + (s3_.valid ? 1 : 0) + (s4_.valid ? 1 : 0);
   const bool credit = out_fifo_.size() + in_flight < out_fifo_.depth();
@@ -911,6 +966,37 @@ void RtlCore<Px, P>::output_step(std::int64_t t_next, bool lut_acc, bool out_acc
   if (lut_acc) {
     lut_fifo_.push(s_axis_lut_tdata);
     ++stats_.lut_words;
+  }
+  if (params_.coord_source != CoordSource::kLutStream) generator_step(gen_room, t_next);
+}
+
+template <class Px, class P>
+void RtlCore<Px, P>::generator_step(bool room, std::int64_t t_next) {
+  // A frame starts in the generator once its descriptor exists and the previous frame has
+  // entered the generator pipeline.
+  if (!gen_.active() && gen_off_ < fr_count_) {
+    const int slot = (fr_head_ + gen_off_) % params_.frame_fifo_depth;
+    const Config& c = frames_[static_cast<std::size_t>(slot)].cfg;
+    if (!gen_.start_frame({c.in_w, c.in_h, c.out_w, c.out_h}, c.gen))
+      flags_ |= hw::kStatusConfigError;
+    ++gen_off_;
+  }
+  const bool was_stalled_full = !room && !gen_.idle();
+  std::uint64_t word = 0;
+  if (mesh_acc_) ++stats_.mesh_nodes;
+  if (gen_.step(room, mesh_acc_, s_axis_mesh_tdata, word)) {
+    lut_fifo_.push(static_cast<LutData>(word));
+    ++stats_.gen_words;
+  } else if (was_stalled_full) {
+    ++stats_.gen_stall_cycles;
+  }
+  stats_.mesh_rows_hwm = std::max(stats_.mesh_rows_hwm, gen_.rows_buffered());
+  if (gen_.node_wait()) {
+    ++stats_.mesh_node_wait_cycles;
+    if (lut_fifo_.empty() && !s0_.valid && !s1_.valid && row_due(t_next)) {
+      flags_ |= kStatusMeshUnderrun;
+      ++stats_.mesh_underrun_cycles;
+    }
   }
 }
 
@@ -997,6 +1083,7 @@ void RtlCore<Px, P>::issue(std::int64_t t) {
       fr_head_ = (fr_head_ + 1) % params_.frame_fifo_depth;
       --fr_count_;
       --fetch_off_;
+      if (params_.coord_source != CoordSource::kLutStream) --gen_off_;
     }
   }
 }
@@ -1062,6 +1149,9 @@ void RtlCore<Px, P>::open_trace(const std::string& path) {
   add("s_axis_lut_tvalid", 1);
   add("s_axis_lut_tready", 1);
   add("s_axis_lut_tdata", hw::LutFormat<P>::kWordBits);
+  add("s_axis_mesh_tvalid", 1);
+  add("s_axis_mesh_tready", 1);
+  add("s_axis_mesh_tdata", hw::MeshFormatDefault::kNodeBits);
   add("m_axis_video_tvalid", 1);
   add("m_axis_video_tready", 1);
   add("m_axis_video_tdata", Px::kTdataBits);
@@ -1115,6 +1205,9 @@ void RtlCore<Px, P>::trace() {
                              s_axis_lut_tvalid,
                              s_axis_lut_tready,
                              static_cast<std::uint64_t>(s_axis_lut_tdata),
+                             s_axis_mesh_tvalid,
+                             s_axis_mesh_tready,
+                             s_axis_mesh_tdata,
                              m_axis_video_tvalid,
                              m_axis_video_tready,
                              m_axis_video_tdata,

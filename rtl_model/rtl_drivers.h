@@ -333,6 +333,52 @@ struct RegisterSet {
   std::uint32_t border_word = 0;  ///< packed pixel word
 };
 
+/// Drives s_axis_mesh: the node words of one frame, repeated for `frames` frames, TVALID high
+/// except during the clocks [starve_from, starve_from + starve_clocks) of the run (a mesh DMA
+/// that falls behind) and with probability `valid_probability` otherwise.
+template <class Core>
+class MeshSource {
+ public:
+  void load(std::vector<std::uint64_t> words, int frames) {
+    words_ = std::move(words);
+    total_ = words_.size() * static_cast<std::size_t>(frames);
+    index_ = pos_ = 0;
+  }
+  void set_starve(std::uint64_t from, std::uint64_t clocks) {
+    starve_from_ = from;
+    starve_clocks_ = clocks;
+  }
+  void set_valid_probability(double p, std::uint32_t seed) {
+    probability_ = p;
+    rng_.seed(seed);
+  }
+  void drive(Core& m) {
+    const bool starved = clock_ >= starve_from_ && clock_ - starve_from_ < starve_clocks_;
+    if (!have_ && index_ < total_ && !starved)
+      have_ = probability_ >= 1.0 ||
+              std::uniform_real_distribution<double>(0, 1)(rng_) < probability_;
+    m.s_axis_mesh_tvalid = have_ ? 1 : 0;
+    m.s_axis_mesh_tdata = have_ ? words_[pos_] : 0;
+  }
+  void after_edge(bool accepted) {
+    ++clock_;
+    if (accepted) {
+      have_ = false;
+      ++index_;
+      if (++pos_ == words_.size()) pos_ = 0;
+    }
+  }
+  std::size_t words_left() const { return total_ - index_; }
+
+ private:
+  std::vector<std::uint64_t> words_;
+  std::size_t total_ = 0, index_ = 0, pos_ = 0;
+  std::uint64_t clock_ = 0, starve_from_ = 0, starve_clocks_ = 0;
+  bool have_ = false;
+  double probability_ = 1.0;
+  std::mt19937 rng_{1};
+};
+
 /// The model plus one of each driver, stepped together.
 template <class Core>
 class Harness {
@@ -344,6 +390,7 @@ class Harness {
   Core core;
   VideoSource<Core> video;
   LutSource<Core> lut;
+  MeshSource<Core> mesh;
   VideoSink<Core> sink;
   AxiLiteMaster<Core> axil;
 
@@ -351,15 +398,18 @@ class Harness {
   void step() {
     video.drive(core);
     lut.drive(core);
+    mesh.drive(core);
     sink.drive(core);
     axil.drive(core);
     const bool in_acc = core.s_axis_video_tvalid && core.s_axis_video_tready;
     const bool lut_acc = core.s_axis_lut_tvalid && core.s_axis_lut_tready;
+    const bool mesh_acc = core.s_axis_mesh_tvalid && core.s_axis_mesh_tready;
     sink.capture(core);
     axil.sample(core);
     core.tick();
     video.after_edge(in_acc);
     lut.after_edge(lut_acc);
+    mesh.after_edge(mesh_acc);
     axil.after_edge();
   }
   /// Holds ap_rst_n low for `clocks` clocks.

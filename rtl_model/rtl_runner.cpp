@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "core_config.h"
 #include "error.h"
+#include "regmap.h"
 #include "ldc_types.h"
 #include "rtl_core.h"
 #include "rtl_drivers.h"
@@ -81,9 +83,10 @@ std::uint64_t auto_bound(const std::vector<cv::Mat>& frames, const QuantizedLut&
       std::max<std::int64_t>({opt.timing.line_total(), frames[0].cols, lut.width}) + 8;
   const std::int64_t rows = std::max<std::int64_t>(opt.timing.frame_lines(), frames[0].rows) +
                             regs.latency_rows + lut.height + 4;
-  const double rate = std::max(1e-3, std::min(opt.out_ready.duty(), opt.lut_valid_probability));
+  const double rate = std::max(1e-3, std::min({opt.out_ready.duty(), opt.lut_valid_probability,
+                                                opt.mesh_valid_probability}));
   const double clocks = static_cast<double>(frames.size() + 2) * static_cast<double>(line * rows);
-  return static_cast<std::uint64_t>(2.0 * clocks / rate) + 100000u;
+  return static_cast<std::uint64_t>(2.0 * clocks / rate) + 100000u + 2u * opt.mesh_starve_clocks;
 }
 
 template <class Px, class Precision>
@@ -91,11 +94,27 @@ RtlRunResult run_typed(const std::vector<cv::Mat>& frames, const QuantizedLut& l
                        const CoreRegisters& regs, const RtlRunOptions& opt) {
   using Core = RtlCore<Px, Precision>;
   const int w = frames[0].cols, h = frames[0].rows;
-  Harness<Core> hs(opt.params, opt.timing, lut.width, lut.height, opt.out_ready);
+  const GeneratorConfig& gen = opt.generator;
+  const bool use_gen = gen.source != CoordSource::kLutStream;
+  RtlParams params = opt.params;
+  params.coord_source = gen.source;
+  Harness<Core> hs(params, opt.timing, lut.width, lut.height, opt.out_ready);
   if (!opt.vcd_path.empty()) hs.core.open_trace(opt.vcd_path);
   hs.reset();
-  hs.lut.load(lut.x, lut.y, lut.format.coord_bits, static_cast<int>(frames.size()));
+  hs.lut.load(lut.x, lut.y, lut.format.coord_bits, use_gen ? 0 : static_cast<int>(frames.size()));
   hs.lut.set_valid_probability(opt.lut_valid_probability, opt.lut_seed);
+  if (use_gen) {
+    // Generator registers and the radial table: shadow writes, committed with the core's below.
+    for (std::size_t k = 0; k < gen.fields.size(); ++k)
+      hs.write_reg(kRegGenBase + 4u * static_cast<std::uint32_t>(k), gen.fields[k]);
+    for (std::size_t k = 0; k < gen.table.size(); ++k)
+      hs.write_reg(kRegTableBase + 4u * static_cast<std::uint32_t>(k), gen.table[k]);
+    if (gen.source == CoordSource::kMesh) {
+      hs.mesh.load(gen.mesh, static_cast<int>(frames.size()));
+      hs.mesh.set_valid_probability(opt.mesh_valid_probability, opt.lut_seed + 1u);
+      hs.mesh.set_starve(hs.core.cycle() + opt.mesh_starve_from, opt.mesh_starve_clocks);
+    }
+  }
 
   RegisterSet r;
   r.in_width = w;
@@ -133,7 +152,7 @@ RtlRunResult run_typed(const std::vector<cv::Mat>& frames, const QuantizedLut& l
   res.cycles = hs.core.cycle();
   res.source_stall_cycles = hs.video.stall_cycles();
   res.framing_errors = hs.sink.framing_errors();
-  res.lut_words_left = hs.lut.words_left();
+  res.lut_words_left = use_gen ? hs.mesh.words_left() : hs.lut.words_left();
   res.video_beats_left = static_cast<std::size_t>(hs.video.beats_left());
   const std::size_t complete = hs.sink.complete_frames();
   for (std::size_t i = 0; i < complete; ++i)
@@ -156,6 +175,46 @@ RtlRunResult run_preset(const std::vector<cv::Mat>& frames, PixelKind kind,
 }
 
 }  // namespace
+
+GeneratorConfig generator_config_of(const LoadedCore& core) {
+  GeneratorConfig g;
+  if (core.mode == CoordMode::kLut) return g;
+  const LutFormatInfo want = lut_format(core.lut.format.preset);
+  const GenFormat& f = core.gen_format;
+  if (f.coef_frac_bits != default_coef_frac_bits(core.mode) ||
+      f.coord_frac_bits != want.frac_bits || f.weight_bits != want.weight_bits) {
+    g.note = "the cycle model's " + coord_mode_name(core.mode) +
+             " generator is built for the default formats; this core's generated LUT is "
+             "streamed on s_axis_lut";
+    return g;
+  }
+  CoreRegisterValues cv;
+  cv.in_width = core.src_width;
+  cv.in_height = core.src_height;
+  cv.out_width = core.lut.width;
+  cv.out_height = core.lut.height;
+  const RegisterMap map = generator_register_map(core.mode, f, cv, &core.radial, &core.mesh);
+  const std::vector<std::uint64_t> words = regmap_words(map);
+  for (std::size_t k = static_cast<std::size_t>(kCoreFieldCount); k < words.size(); ++k)
+    g.fields.push_back(static_cast<std::uint32_t>(words[k]));
+  switch (core.mode) {
+    case CoordMode::kPoly: g.source = CoordSource::kPoly; break;
+    case CoordMode::kRadial: {
+      g.source = CoordSource::kRadial;
+      constexpr int kBits = hw::RadialTableFormatDefault::kEntryBits;
+      for (const std::int64_t e : core.radial.table)
+        g.table.push_back(static_cast<std::uint32_t>(static_cast<std::uint64_t>(e) &
+                                                     ((std::uint64_t{1} << kBits) - 1u)));
+      break;
+    }
+    case CoordMode::kMesh:
+      g.source = CoordSource::kMesh;
+      g.mesh = mesh_node_words(core.mesh, mesh_widths(f.coef_frac_bits));
+      break;
+    case CoordMode::kLut: break;
+  }
+  return g;
+}
 
 std::uint32_t border_word(PixelKind kind, std::uint32_t sample) {
   switch (kind) {
@@ -197,9 +256,8 @@ RtlRunResult run_rtl(const std::vector<cv::Mat>& frames, PixelKind kind, const Q
 
 }  // namespace rtl
 
-HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
-                     const CoreRegisters& regs) {
-  const rtl::RtlRunResult r = rtl::run_rtl({src}, kind, lut, regs);
+namespace {
+HlsRun to_hls_run(const rtl::RtlRunResult& r, PixelKind kind, const QuantizedLut& lut) {
   if (!r.finished) throw Error("the cycle model did not finish the frame (internal error)");
   HlsRun run;
   run.status = r.status;
@@ -214,6 +272,18 @@ HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut
     run.image = cv::Mat(lut.height, lut.width, rtl::image_type_of(kind), cv::Scalar::all(0));
   }
   return run;
+}
+}  // namespace
+
+HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
+                     const CoreRegisters& regs) {
+  return to_hls_run(rtl::run_rtl({src}, kind, lut, regs), kind, lut);
+}
+
+HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+  rtl::RtlRunOptions opt;
+  opt.generator = rtl::generator_config_of(core);
+  return to_hls_run(rtl::run_rtl({src}, kind, core.lut, core.regs, opt), kind, core.lut);
 }
 
 }  // namespace ldc

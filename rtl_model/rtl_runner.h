@@ -17,20 +17,43 @@
 
 namespace ldc {
 
+struct LoadedCore;
+
 /// Streams `src` and the LUT through the cycle model with no blanking and a ready output and
 /// returns the frame, like run_hls_model (same argument checks, same ldc::Error cases).
 /// status.flags holds the hw::StatusBit bits (the HLS register); status.cycles is the number of
 /// clocks the model ran (from reset to idle). RTL-only bits and timing are in rtl::run_rtl.
 HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
                      const CoreRegisters& regs);
+/// The same for a loaded core: a poly/radial/mesh core runs the model's cycle-level generator
+/// (its registers, table and mesh nodes programmed over AXI4-Lite and s_axis_mesh) instead of
+/// streaming core.lut (see rtl::generator_config_of).
+HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const LoadedCore& core);
 
 namespace rtl {
+
+/// A coordinate generator instead of the s_axis_lut stream.
+struct GeneratorConfig {
+  CoordSource source = CoordSource::kLutStream;
+  std::vector<std::uint32_t> fields;  ///< generator register words, host/regmap.h order
+  std::vector<std::uint32_t> table;   ///< radial table raw entries
+  std::vector<std::uint64_t> mesh;    ///< node words of one frame, row-major (s_axis_mesh)
+  std::string note;                   ///< why a generator core falls back to the LUT stream
+};
+/// The generator of a loaded core: kLutStream for a lut core, and for a generator core whose
+/// formats are not the cycle model's (default coefficient fraction, F and B of the preset;
+/// `note` says so), which then streams its generated LUT.
+GeneratorConfig generator_config_of(const LoadedCore& core);
 
 struct RtlRunOptions {
   VideoTiming timing = back_to_back_timing();  ///< input raster (active size = the image)
   ReadyPattern out_ready;                      ///< m_axis_video TREADY
   double lut_valid_probability = 1.0;          ///< s_axis_lut TVALID per clock
   std::uint32_t lut_seed = 1;
+  GeneratorConfig generator;                   ///< kLutStream: stream the LUT on s_axis_lut
+  double mesh_valid_probability = 1.0;         ///< s_axis_mesh TVALID per clock
+  std::uint64_t mesh_starve_from = 0;          ///< s_axis_mesh TVALID low for clocks
+  std::uint64_t mesh_starve_clocks = 0;        ///< [from, from + clocks) of the run
   RtlParams params;
   std::string vcd_path;          ///< "" = no trace
   std::uint64_t max_cycles = 0;  ///< 0 = a bound derived from the geometry and the patterns

@@ -51,8 +51,8 @@ SimulateResult simulate(const SimulateOptions& opt) {
   if (opt.frames < 1) throw Error("--frames must be >= 1", Error::kUsage);
   const VideoTiming timing = parse_timing(opt.timing);
   const ReadyPattern ready = parse_ready_pattern(opt.out_ready);
-  // Every mode's coordinate generator emits the LUT-word stream of the full-LUT core; the cycle
-  // model takes that stream (core.lut: the generator's bit-accurate output) on s_axis_lut.
+  // A poly/radial/mesh core runs the model's cycle-level generator (registers, table and mesh
+  // nodes programmed like the hardware); a lut core streams core.lut on s_axis_lut.
   const LoadedCore core = load_core(opt.config);
   if (timing.width != core.src_width || timing.height != core.src_height)
     throw Error("--timing " + opt.timing + " has an active area of " + std::to_string(timing.width) +
@@ -85,6 +85,8 @@ SimulateResult simulate(const SimulateOptions& opt) {
   ro.timing = timing;
   ro.out_ready = ready;
   ro.params = opt.params;
+  ro.generator = generator_config_of(core);
+  const bool use_gen = ro.generator.source != CoordSource::kLutStream;
   RtlRunResult run;
   if (opt.vcd.empty()) {
     run = run_rtl(frames, kind, core.lut, core.regs, ro);
@@ -141,11 +143,20 @@ SimulateResult simulate(const SimulateOptions& opt) {
       {"model", "rtl"},
       {"config", opt.config},
       {"mode", core.config.value("mode", std::string("lut"))},
-      {"coordinate_source", core.config.value("mode", std::string("lut")) == "lut"
-                                ? std::string("LUT stream")
-                                : "LUT stream from the " + core.config.value("mode", std::string("lut")) +
-                                      " generator (its bit-accurate output; the generator's own "
-                                      "timing is not modelled)"},
+      {"coordinate_source",
+       use_gen ? "cycle-level " + coord_mode_name(core.mode) + " generator"
+       : core.mode == CoordMode::kLut
+           ? std::string("LUT stream")
+           : "LUT stream from the " + coord_mode_name(core.mode) + " generator (" +
+                 ro.generator.note + ")"},
+      {"generator",
+       {{"latency_cycles", s.gen_latency},
+        {"words", s.gen_words},
+        {"stall_cycles_lut_fifo_full", s.gen_stall_cycles},
+        {"mesh_nodes", s.mesh_nodes},
+        {"mesh_node_wait_cycles", s.mesh_node_wait_cycles},
+        {"mesh_underrun_cycles", s.mesh_underrun_cycles},
+        {"mesh_rows_hwm", s.mesh_rows_hwm}}},
       {"input", opt.input.empty() ? json("synthetic") : json(opt.input)},
       {"pixel_format", pixel_kind_name(kind)},
       {"precision", preset_name(core.lut.format.preset)},
@@ -246,7 +257,27 @@ SimulateResult simulate(const SimulateOptions& opt) {
                 s.line_rows_hwm, opt.params.max_line_rows, core.regs.line_rows, s.lut_fifo_hwm,
                 opt.params.lut_fifo_depth, s.out_fifo_hwm, opt.params.out_fifo_depth,
                 s.frame_fifo_hwm, opt.params.frame_fifo_depth);
-  out << buf << "  status: " << res.status_names << "\n";
+  out << buf;
+  if (use_gen) {
+    std::snprintf(buf, sizeof buf,
+                  "  generator: %s, %d clocks pipeline latency, %llu words, %llu clocks held by "
+                  "a full LUT FIFO",
+                  coord_mode_name(core.mode).c_str(), s.gen_latency,
+                  static_cast<unsigned long long>(s.gen_words),
+                  static_cast<unsigned long long>(s.gen_stall_cycles));
+    out << buf;
+    if (core.mode == CoordMode::kMesh) {
+      std::snprintf(buf, sizeof buf,
+                    "; mesh: %llu nodes, node rows high-water %d of 3, %llu node-wait clocks, "
+                    "%llu underrun clocks",
+                    static_cast<unsigned long long>(s.mesh_nodes), s.mesh_rows_hwm,
+                    static_cast<unsigned long long>(s.mesh_node_wait_cycles),
+                    static_cast<unsigned long long>(s.mesh_underrun_cycles));
+      out << buf;
+    }
+    out << "\n";
+  }
+  out << "  status: " << res.status_names << "\n";
   if (opt.check_hls)
     out << "  HLS model check: " << hls_diff << " differing samples in " << hls_frames
         << " frame(s)\n";

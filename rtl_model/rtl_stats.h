@@ -41,6 +41,14 @@ struct RtlStats {
   // ---- LUT stream ----
   std::uint64_t lut_words = 0;             ///< handshakes on s_axis_lut
   std::uint64_t lut_starved_cycles = 0;    ///< a row was due but no decoded coordinate waited
+  // ---- coordinate generator (RtlParams::coord_source != kLutStream) ----
+  int gen_latency = 0;                     ///< generator pipeline depth, clocks
+  std::uint64_t gen_words = 0;             ///< words the generator pushed into the LUT FIFO
+  std::uint64_t gen_stall_cycles = 0;      ///< generator held: LUT FIFO full
+  std::uint64_t mesh_nodes = 0;            ///< handshakes on s_axis_mesh
+  std::uint64_t mesh_node_wait_cycles = 0; ///< pixel counter waited for mesh nodes
+  std::uint64_t mesh_underrun_cycles = 0;  ///< ... while the issue stage was starved
+  int mesh_rows_hwm = 0;                   ///< node rows buffered ahead of the cell row (<= 3)
   // ---- high-water marks: the evidence FIFO and buffer sizes are set from ----
   int line_rows_hwm = 0;    ///< max over fetched taps of (current period - row + 1): N needed
   int lut_fifo_hwm = 0;
