@@ -35,7 +35,9 @@ void add_correct_command(CLI::App& app) {
   cmd->callback([a]() {
     CorrectOptions opt;
     opt.model_name = a->model;
-    if (a->model == "rtl") opt.runner = run_rtl_model;
+    // The LUT-stream overload: `ldc correct` hands the runner the core's (generated) LUT.
+    using LutRunner = HlsRun (*)(const cv::Mat&, PixelKind, const QuantizedLut&, const CoreRegisters&);
+    if (a->model == "rtl") opt.runner = static_cast<LutRunner>(run_rtl_model);
     opt.config = a->config;
     opt.input = a->in;
     opt.output = a->out;
