@@ -80,7 +80,7 @@ CorrectResult correct_image(const CorrectOptions& opt) {
     throw Error(opt.config + ": border value " + std::to_string(core.regs.border) +
                 " does not fit " + pixel_kind_name(kind), Error::kInput);
 
-  const HlsRun run = opt.runner ? opt.runner(img, kind, core.lut, core.regs)
+  const HlsRun run = opt.runner ? opt.runner(img, kind, core)
                                 : run_hls_model(img, kind, core.lut, core.regs);
   if (run.lut_words_left != 0 || run.video_beats_left != 0 || run.reads_while_empty != 0)
     throw Error("internal: stream accounting mismatch (LUT left " +

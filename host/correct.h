@@ -21,8 +21,8 @@ struct CorrectOptions {
   std::string report;  ///< JSON report ("" = do not write)
   /// Which model runs the frame. Empty = run_hls_model. The CLI passes run_rtl_model here for
   /// `--model rtl` (ldc_host cannot link rtl_model/, which is built on top of it).
-  std::function<HlsRun(const cv::Mat&, PixelKind, const QuantizedLut&, const CoreRegisters&)>
-      runner;
+  /// It gets the whole loaded core, so a poly/radial/mesh core can run its own generator.
+  std::function<HlsRun(const cv::Mat&, PixelKind, const LoadedCore&)> runner;
   std::string model_name = "hls";  ///< recorded in the report
 };
 

@@ -36,6 +36,13 @@ case "$case_name" in
       --report "$work/sim.json" >"$work/sim.txt" || fail "simulate"
     grep -q "0 differing samples" "$work/sim.txt" || fail "simulate --check-hls: $(cat "$work/sim.txt")"
     grep -q '"latency' "$work/sim.json" || fail "simulate report has no latency"
+    # A mesh core: `correct --model rtl` runs the cycle model's generator block; same pixels.
+    "$ldc" generate --lens "$lens" --mode mesh --out "$work/mesh" >/dev/null || fail "generate --mode mesh"
+    "$ldc" correct --config "$work/mesh/core.json" --in "$img" --out "$work/mesh_hls.png" \
+      >/dev/null || fail "correct mesh --model hls"
+    "$ldc" correct --model rtl --config "$work/mesh/core.json" --in "$img" \
+      --out "$work/mesh_rtl.png" >/dev/null || fail "correct mesh --model rtl"
+    cmp "$work/mesh_hls.png" "$work/mesh_rtl.png" || fail "mesh: hls and rtl outputs differ"
     # Same recipe, same bytes.
     "$ldc" generate --lens "$lens" --out "$work/core2" >/dev/null || fail "generate (2)"
     for f in core.json lut.mem lut.bin; do

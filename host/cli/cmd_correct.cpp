@@ -35,9 +35,12 @@ void add_correct_command(CLI::App& app) {
   cmd->callback([a]() {
     CorrectOptions opt;
     opt.model_name = a->model;
-    // The LUT-stream overload: `ldc correct` hands the runner the core's (generated) LUT.
-    using LutRunner = HlsRun (*)(const cv::Mat&, PixelKind, const QuantizedLut&, const CoreRegisters&);
-    if (a->model == "rtl") opt.runner = static_cast<LutRunner>(run_rtl_model);
+    // The loaded-core overload: a poly/radial/mesh core runs the cycle model's own generator
+    // block (registers, table, s_axis_mesh), not the LUT the host generated from it.
+    if (a->model == "rtl")
+      opt.runner = [](const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+        return run_rtl_model(src, kind, core);
+      };
     opt.config = a->config;
     opt.input = a->in;
     opt.output = a->out;
