@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Multi-view chessboard calibration (OpenCV detection + pinhole/Brown, rational or fisheye fit).
-#include "chessboard_calibrator.h"
+#include "calib/chessboard_calibrator.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,15 +8,15 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <set>
-
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
-#include "error.h"
-#include "file_util.h"
-#include "overlay.h"
+#include "calib/overlay.h"
+#include "host/util/error.h"
+#include "host/util/file_util.h"
+#include "host/util/stats.h"
 
 namespace ldc {
 namespace fs = std::filesystem;
@@ -36,13 +36,6 @@ std::string join(const std::vector<std::string>& items, std::size_t max_items = 
   }
   if (items.size() > max_items) out += ", ... (" + std::to_string(items.size()) + " in all)";
   return out;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 std::vector<std::string> flag_names(ChessboardModel model, int flags) {
@@ -85,7 +78,8 @@ cv::Mat to_gray8(const cv::Mat& image) {
   if (gray.depth() != CV_8U) {
     double lo = 0, hi = 0;
     cv::minMaxLoc(gray, &lo, &hi);
-    gray.convertTo(gray, CV_8U, hi > lo ? 255.0 / (hi - lo) : 1.0, hi > lo ? -lo * 255.0 / (hi - lo) : 0);
+    gray.convertTo(gray, CV_8U, hi > lo ? 255.0 / (hi - lo) : 1.0,
+                   hi > lo ? -lo * 255.0 / (hi - lo) : 0);
   }
   return gray;
 }
@@ -142,8 +136,7 @@ Fit run_fit(const std::vector<const ChessboardView*>& views, const ChessboardPat
       fit.dist = d;
     }
   } catch (const cv::Exception& e) {
-    throw Error("chessboard calibration failed in OpenCV: " + std::string(e.what()),
-                Error::kModel);
+    throw Error("chessboard calibration failed in OpenCV: " + std::string(e.what()), Error::kModel);
   }
   k.convertTo(k, CV_64F);
   fit.k = cv::Matx33d(k.ptr<double>());
@@ -190,9 +183,12 @@ Fit run_fit(const std::vector<const ChessboardView*>& views, const ChessboardPat
 
 std::string chessboard_model_name(ChessboardModel model) {
   switch (model) {
-    case ChessboardModel::kBrown: return "brown";
-    case ChessboardModel::kRational: return "rational";
-    case ChessboardModel::kFisheye: return "fisheye";
+    case ChessboardModel::kBrown:
+      return "brown";
+    case ChessboardModel::kRational:
+      return "rational";
+    case ChessboardModel::kFisheye:
+      return "fisheye";
   }
   return "brown";
 }
@@ -220,9 +216,9 @@ cv::Size parse_pattern_size(const std::string& text) {
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &cols, &x, &rows, &extra) != 3 ||
       (x != 'x' && x != 'X') || cols < 2 || rows < 2)
-    throw Error("bad pattern '" + text +
-                    "': expected COLSxROWS inner corners, both >= 2 (e.g. 9x6)",
-                Error::kUsage);
+    throw Error(
+        "bad pattern '" + text + "': expected COLSxROWS inner corners, both >= 2 (e.g. 9x6)",
+        Error::kUsage);
   return {cols, rows};
 }
 
@@ -242,7 +238,8 @@ ChessboardView detect_chessboard(const cv::Mat& image, cv::Size pattern, const s
     view.detector = "sb";
   } else {
     if (detector == ChessboardDetector::kAuto) {
-      view.found = cv::findChessboardCornersSB(gray, pattern, corners, cv::CALIB_CB_NORMALIZE_IMAGE);
+      view.found =
+          cv::findChessboardCornersSB(gray, pattern, corners, cv::CALIB_CB_NORMALIZE_IMAGE);
       view.detector = "sb+subpix";
     }
     if (!view.found) {
@@ -254,7 +251,8 @@ ChessboardView detect_chessboard(const cv::Mat& image, cv::Size pattern, const s
   }
   if (refine) {
     // Search window: 0.4 of the smallest corner spacing, capped at OpenCV's usual 11.
-    const int half = std::clamp(static_cast<int>(0.4 * min_corner_spacing(corners, pattern)), 2, 11);
+    const int half =
+        std::clamp(static_cast<int>(0.4 * min_corner_spacing(corners, pattern)), 2, 11);
     cv::cornerSubPix(gray, corners, cv::Size(half, half), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));
   }
@@ -267,30 +265,28 @@ ChessboardView detect_chessboard(const cv::Mat& image, cv::Size pattern, const s
 }
 
 std::vector<ChessboardView> detect_chessboard_files(const std::vector<std::string>& paths,
-                                                    cv::Size pattern,
-                                                    ChessboardDetector detector) {
+                                                    cv::Size pattern, ChessboardDetector detector) {
   std::vector<ChessboardView> views;
   views.reserve(paths.size());
   for (const std::string& path : paths) {
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-      throw Error(path + ": no such image file", Error::kInput);
+    if (!fs::is_regular_file(path, ec)) throw Error(path + ": no such image file", Error::kInput);
     cv::Mat image;
     try {
       image = cv::imread(path, cv::IMREAD_GRAYSCALE);
     } catch (const cv::Exception& e) {
       throw Error(path + ": cannot read image: " + e.what(), Error::kInput);
     }
-    if (image.empty()) throw Error(path + ": cannot read image (missing or not an image)",
-                                   Error::kInput);
+    if (image.empty())
+      throw Error(path + ": cannot read image (missing or not an image)", Error::kInput);
     views.push_back(detect_chessboard(image, pattern, path, detector));
   }
   return views;
 }
 
 std::vector<std::string> list_image_files(const std::string& dir) {
-  static const std::set<std::string> kExtensions = {".png", ".jpg", ".jpeg", ".bmp",
-                                                    ".tif", ".tiff", ".pgm", ".ppm"};
+  static const std::set<std::string> kExtensions = {".png", ".jpg",  ".jpeg", ".bmp",
+                                                    ".tif", ".tiff", ".pgm",  ".ppm"};
   std::vector<std::string> files;
   std::error_code ec;
   fs::directory_iterator it(dir, ec);
@@ -302,8 +298,7 @@ std::vector<std::string> list_image_files(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   if (files.empty())
-    throw Error(dir + ": no image files (png, jpg, jpeg, bmp, tif, tiff, pgm, ppm)",
-                Error::kInput);
+    throw Error(dir + ": no image files (png, jpg, jpeg, bmp, tif, tiff, pgm, ppm)", Error::kInput);
   return files;
 }
 
@@ -340,7 +335,8 @@ ChessboardCalibration calibrate_chessboard(const std::vector<ChessboardView>& vi
     throw Error("chessboard pattern needs cols, rows >= 2 and square > 0", Error::kUsage);
   const std::size_t n_corners =
       static_cast<std::size_t>(pattern.cols) * static_cast<std::size_t>(pattern.rows);
-  const std::string pattern_text = std::to_string(pattern.cols) + "x" + std::to_string(pattern.rows);
+  const std::string pattern_text =
+      std::to_string(pattern.cols) + "x" + std::to_string(pattern.rows);
   ChessboardCalibration result;
   std::vector<const ChessboardView*> found;
   for (const ChessboardView& v : views) {
@@ -352,11 +348,10 @@ ChessboardCalibration calibrate_chessboard(const std::vector<ChessboardView>& vi
   }
   const int min_views = std::max(1, options.min_views);
   if (found.empty())
-    throw Error("chessboard " + pattern_text + " not found in any of the " +
-                    std::to_string(views.size()) +
-                    " images (--pattern counts inner corners, cols x rows): " +
-                    join(result.not_found),
-                Error::kInput);
+    throw Error(
+        "chessboard " + pattern_text + " not found in any of the " + std::to_string(views.size()) +
+            " images (--pattern counts inner corners, cols x rows): " + join(result.not_found),
+        Error::kInput);
   if (static_cast<int>(found.size()) < min_views)
     throw Error("chessboard " + pattern_text + " found in only " + std::to_string(found.size()) +
                     " of " + std::to_string(views.size()) + " images, at least " +
@@ -383,7 +378,7 @@ ChessboardCalibration calibrate_chessboard(const std::vector<ChessboardView>& vi
   const double mad = median(dev);
   result.median_view_rms_px = med;
   result.outlier_threshold_px =
-      std::max(options.outlier_factor * med, med + options.outlier_mad_k * 1.4826 * mad);
+      std::max(options.outlier_factor * med, med + options.outlier_mad_k * kMadToSigma * mad);
   std::vector<const ChessboardView*> kept;
   for (std::size_t i = 0; i < fit.residuals.size(); ++i) {
     fit.residuals[i].outlier = fit.residuals[i].rms_px > result.outlier_threshold_px;
@@ -433,8 +428,11 @@ ChessboardCalibration calibrate_chessboard(const std::vector<ChessboardView>& vi
   nlohmann::json per_view = nlohmann::json::array();
   std::vector<std::string> used, dropped;
   for (const ViewResidual& r : result.views) {
-    per_view.push_back({{"image", r.source}, {"rms_px", r.rms_px}, {"max_px", r.max_px},
-                        {"outlier", r.outlier}, {"used", r.used}});
+    per_view.push_back({{"image", r.source},
+                        {"rms_px", r.rms_px},
+                        {"max_px", r.max_px},
+                        {"outlier", r.outlier},
+                        {"used", r.used}});
     (r.used ? used : dropped).push_back(r.source);
   }
   lens.provenance = {
@@ -483,18 +481,18 @@ nlohmann::json chessboard_report(const ChessboardCalibration& result) {
   }
   nlohmann::json summary = result.lens.provenance;
   summary.erase("per_view");
-  return {{"format", "ldc-chessboard-report"},
-          {"version", 1},
-          {"summary", summary},
-          {"camera",
-           {{"fx", result.lens.camera.fx},
-            {"fy", result.lens.camera.fy},
-            {"cx", result.lens.camera.cx},
-            {"cy", result.lens.camera.cy}}},
-          {"distortion", result.lens.kind == LensKind::kFisheye
-                             ? nlohmann::json(result.lens.fisheye)
-                             : nlohmann::json(result.lens.brown)},
-          {"views", views}};
+  return {
+      {"format", "ldc-chessboard-report"},
+      {"version", 1},
+      {"summary", summary},
+      {"camera",
+       {{"fx", result.lens.camera.fx},
+        {"fy", result.lens.camera.fy},
+        {"cx", result.lens.camera.cx},
+        {"cy", result.lens.camera.cy}}},
+      {"distortion", result.lens.kind == LensKind::kFisheye ? nlohmann::json(result.lens.fisheye)
+                                                            : nlohmann::json(result.lens.brown)},
+      {"views", views}};
 }
 
 std::vector<std::string> write_chessboard_overlays(const ChessboardCalibration& result,
@@ -503,16 +501,16 @@ std::vector<std::string> write_chessboard_overlays(const ChessboardCalibration& 
   std::vector<double> lengths;
   for (const ViewResidual& r : result.views)
     for (std::size_t i = 0; i < r.detected.size(); ++i)
-      lengths.push_back(std::hypot(r.projected[i].x - r.detected[i].x,
-                                   r.projected[i].y - r.detected[i].y));
+      lengths.push_back(
+          std::hypot(r.projected[i].x - r.detected[i].x, r.projected[i].y - r.detected[i].y));
   const double diag = std::hypot(result.lens.image_width, result.lens.image_height);
   const double scale = choose_residual_scale(lengths, 0.04 * diag);
   std::vector<std::string> written;
   std::set<std::string> names;
   for (const ViewResidual& r : result.views) {
     const cv::Mat image = cv::imread(r.source, cv::IMREAD_COLOR);
-    if (image.empty()) throw Error(r.source + ": cannot re-read image for the overlay",
-                                   Error::kInput);
+    if (image.empty())
+      throw Error(r.source + ": cannot re-read image for the overlay", Error::kInput);
     std::string stem = fs::path(r.source).stem().string();
     while (!names.insert(stem).second) stem += "_";
     OverlayContent content;

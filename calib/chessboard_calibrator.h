@@ -2,13 +2,12 @@
 // Multi-view chessboard calibration (OpenCV detection + pinhole/Brown, rational or fisheye fit).
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-
-#include "lens_model.h"
+#include "host/lens/lens_model.h"
 
 namespace ldc {
 
@@ -45,21 +44,20 @@ ChessboardDetector parse_chessboard_detector(const std::string& name);
 
 /// Detection result for one image.
 struct ChessboardView {
-  std::string source;                 ///< file name (or caller's label)
-  int width = 0, height = 0;          ///< image size
+  std::string source;         ///< file name (or caller's label)
+  int width = 0, height = 0;  ///< image size
   bool found = false;
-  std::string detector;               ///< "sb+subpix", "classic+subpix", "sb" (empty: not found)
-  std::vector<cv::Point2f> corners;   ///< cols*rows corners, row-major, when found
+  std::string detector;              ///< "sb+subpix", "classic+subpix", "sb" (empty: not found)
+  std::vector<cv::Point2f> corners;  ///< cols*rows corners, row-major, when found
 };
 
 /// Detects the board in an 8-bit grey or colour image.
 ChessboardView detect_chessboard(const cv::Mat& image, cv::Size pattern, const std::string& source,
                                  ChessboardDetector detector = ChessboardDetector::kAuto);
 /// Reads (ldc::Error(kInput) naming an unreadable file) and detects every image.
-std::vector<ChessboardView> detect_chessboard_files(const std::vector<std::string>& paths,
-                                                    cv::Size pattern,
-                                                    ChessboardDetector detector =
-                                                        ChessboardDetector::kAuto);
+std::vector<ChessboardView> detect_chessboard_files(
+    const std::vector<std::string>& paths, cv::Size pattern,
+    ChessboardDetector detector = ChessboardDetector::kAuto);
 /// Image files (png, jpg, jpeg, bmp, tif, tiff, pgm, ppm; any case) in `dir`, sorted by name.
 /// ldc::Error(kInput) if the folder cannot be read or holds no image.
 std::vector<std::string> list_image_files(const std::string& dir);
@@ -67,14 +65,14 @@ std::vector<std::string> list_image_files(const std::string& dir);
 /// Fit settings.
 struct ChessboardOptions {
   ChessboardModel model = ChessboardModel::kBrown;
-  bool zero_tangent = false;      ///< brown/rational: CALIB_ZERO_TANGENT_DIST
-  bool fix_k3 = false;            ///< brown/rational: CALIB_FIX_K3
-  int min_views = 3;              ///< fewer views with a detected board is refused
+  bool zero_tangent = false;  ///< brown/rational: CALIB_ZERO_TANGENT_DIST
+  bool fix_k3 = false;        ///< brown/rational: CALIB_FIX_K3
+  int min_views = 3;          ///< fewer views with a detected board is refused
   /// A view is an outlier when its RMS exceeds max(outlier_factor * median,
   /// median + outlier_mad_k * 1.4826 * MAD) of the per-view RMS values.
   double outlier_factor = 2.0;
   double outlier_mad_k = 3.0;
-  bool drop_outliers = false;     ///< re-calibrate once without the flagged views
+  bool drop_outliers = false;  ///< re-calibrate once without the flagged views
 };
 
 /// OpenCV flags calibrate_chessboard passes for `options` (cv::calibrateCamera flags for
@@ -88,24 +86,24 @@ std::vector<cv::Point3f> chessboard_object_points(const ChessboardPattern& patte
 /// Residuals of one view under the fitted model.
 struct ViewResidual {
   std::string source;
-  bool used = true;       ///< part of the final fit (false: dropped outlier)
-  bool outlier = false;   ///< flagged by the outlier rule
-  double rms_px = 0;      ///< RMS reprojection error of this view
-  double max_px = 0;      ///< largest reprojection error of this view
+  bool used = true;      ///< part of the final fit (false: dropped outlier)
+  bool outlier = false;  ///< flagged by the outlier rule
+  double rms_px = 0;     ///< RMS reprojection error of this view
+  double max_px = 0;     ///< largest reprojection error of this view
   std::vector<cv::Point2d> detected, projected;
-  cv::Vec3d rvec, tvec;   ///< board pose (square units)
+  cv::Vec3d rvec, tvec;  ///< board pose (square units)
 };
 
 /// Result of calibrate_chessboard.
 struct ChessboardCalibration {
-  LensModel lens;                     ///< provenance filled (see docs/calib-chessboard.md)
-  double rms_px = 0;                  ///< sqrt(sum of squared errors / points), used views
-  int flags = 0;                      ///< OpenCV flags used
-  double median_view_rms_px = 0;      ///< of the first fit
-  double outlier_threshold_px = 0;    ///< of the first fit
-  std::vector<ViewResidual> views;    ///< every view with a detected board, input order
-  std::vector<std::string> not_found; ///< sources without a detected board
-  double rms_before_drop_px = 0;      ///< rms of the first fit (== rms_px unless dropped)
+  LensModel lens;                      ///< provenance filled (see docs/calib-chessboard.md)
+  double rms_px = 0;                   ///< sqrt(sum of squared errors / points), used views
+  int flags = 0;                       ///< OpenCV flags used
+  double median_view_rms_px = 0;       ///< of the first fit
+  double outlier_threshold_px = 0;     ///< of the first fit
+  std::vector<ViewResidual> views;     ///< every view with a detected board, input order
+  std::vector<std::string> not_found;  ///< sources without a detected board
+  double rms_before_drop_px = 0;       ///< rms of the first fit (== rms_px unless dropped)
 };
 
 /// Fits the model to every view with a detected board. Refuses (ldc::Error(kInput)) fewer than

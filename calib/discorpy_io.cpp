@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // discorpy coefficient text files (xcenter, ycenter, factor0..n): read, write, convert.
-#include "discorpy_io.h"
+#include "calib/discorpy_io.h"
 
 #include <charconv>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <sstream>
 #include <system_error>
 
-#include "error.h"
-#include "file_util.h"
+#include "host/util/error.h"
+#include "host/util/file_util.h"
 
 namespace ldc {
 namespace {
@@ -30,7 +30,8 @@ std::string trim(const std::string& s) {
   throw Error(s.str(), Error::kInput);
 }
 
-double parse_value(const std::string& v, const std::string& origin, int line, const std::string& key) {
+double parse_value(const std::string& v, const std::string& origin, int line,
+                   const std::string& key) {
   double x = 0;
   const char* end = v.data() + v.size();
   const auto r = std::from_chars(v.data(), end, x);
@@ -51,7 +52,8 @@ std::string shortest(double x) {
 
 }  // namespace
 
-DiscorpyCoefficients parse_discorpy_coefficients(const std::string& text, const std::string& origin) {
+DiscorpyCoefficients parse_discorpy_coefficients(const std::string& text,
+                                                 const std::string& origin) {
   std::istringstream in(text);
   std::string raw;
   int line_no = 0;
@@ -63,7 +65,8 @@ DiscorpyCoefficients parse_discorpy_coefficients(const std::string& text, const 
     const std::string line = trim(raw);
     if (line.empty() || line[0] == '#') continue;
     const auto sep = line.find_first_of("=:");
-    if (sep == std::string::npos) fail(origin, line_no, "expected 'key = value' or 'key : value', got '" + line + "'");
+    if (sep == std::string::npos)
+      fail(origin, line_no, "expected 'key = value' or 'key : value', got '" + line + "'");
     const std::string key = trim(line.substr(0, sep));
     const std::string value = trim(line.substr(sep + 1));
     const double v = parse_value(value, origin, line_no, key);
@@ -77,14 +80,19 @@ DiscorpyCoefficients parse_discorpy_coefficients(const std::string& text, const 
       const int idx = std::stoi(key.substr(6));
       if (!factors.emplace(idx, v).second) fail(origin, line_no, "'" + key + "' given twice");
     } else {
-      fail(origin, line_no, "unknown key '" + key + "' (a discorpy coefficient file has xcenter, ycenter, factor0..n)");
+      fail(origin, line_no,
+           "unknown key '" + key +
+               "' (a discorpy coefficient file has xcenter, ycenter, factor0..n)");
     }
   }
-  if (!have_x || !have_y) fail(origin, 0, std::string("missing ") + (!have_x ? "xcenter" : "ycenter"));
+  if (!have_x || !have_y)
+    fail(origin, 0, std::string("missing ") + (!have_x ? "xcenter" : "ycenter"));
   if (factors.empty()) fail(origin, 0, "no factor0..n coefficients");
   int expect = 0;
   for (const auto& [idx, v] : factors) {
-    if (idx != expect) fail(origin, 0, "factor" + std::to_string(expect) + " is missing (factors must be numbered 0..n)");
+    if (idx != expect)
+      fail(origin, 0,
+           "factor" + std::to_string(expect) + " is missing (factors must be numbered 0..n)");
     c.factors.push_back(v);
     ++expect;
   }
@@ -122,7 +130,8 @@ LensModel discorpy_to_lens(const DiscorpyCoefficients& c, MapDirection direction
 
 DiscorpyCoefficients lens_to_discorpy(const LensModel& lens) {
   if (lens.kind != LensKind::kRadial) {
-    throw Error("only a radial lens can be written as discorpy coefficients, not " + lens_kind_name(lens.kind),
+    throw Error("only a radial lens can be written as discorpy coefficients, not " +
+                    lens_kind_name(lens.kind),
                 Error::kUsage);
   }
   return {lens.xcenter, lens.ycenter, lens.radial};

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "lens_model.h"
+#include "host/lens/lens_model.h"
 
 namespace ldc {
 
@@ -21,7 +21,8 @@ struct DiscorpyCoefficients {
 /// Keys: xcenter, ycenter, factor0..factorN (contiguous from 0). Blank lines and lines starting
 /// with '#' are skipped. Throws ldc::Error(kInput) naming `origin` and the line for an unknown
 /// key, a malformed or non-finite value, a repeated key, a missing centre or missing factors.
-DiscorpyCoefficients parse_discorpy_coefficients(const std::string& text, const std::string& origin);
+DiscorpyCoefficients parse_discorpy_coefficients(const std::string& text,
+                                                 const std::string& origin);
 
 /// Reads and parses a file (ldc::Error(kInput) naming it if unreadable or malformed).
 DiscorpyCoefficients read_discorpy_coefficients(const std::string& path);

@@ -1,44 +1,37 @@
 // SPDX-License-Identifier: Apache-2.0
 // Single dot-pattern image -> radial lens model (Vo et al., Optics Express 23, 2015): the driver.
-#include "dots_calibrator.h"
+#include "calib/dots_calibrator.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-
-#include "error.h"
+#include "host/util/error.h"
+#include "host/util/stats.h"
+#include "host/util/timing.h"
 
 namespace ldc {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
+using Clock = SteadyClock;
 
 const char* polarity_text(DotPolarity p) {
   switch (p) {
-    case DotPolarity::kDark: return "dark";
-    case DotPolarity::kBright: return "bright";
-    case DotPolarity::kAuto: break;
+    case DotPolarity::kDark:
+      return "dark";
+    case DotPolarity::kBright:
+      return "bright";
+    case DotPolarity::kAuto:
+      break;
   }
   return "auto";
 }
 
-double median_abs(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
 // Removes the dots whose corrected residual is an outlier of its family; returns how many.
-int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const RadialModel& model,
+int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const VoRadialModel& model,
                     const DotsCalibrationOptions& opt) {
   const auto res = corrected_line_residuals(*lines, horizontal, model);
   std::vector<double> all;
@@ -48,7 +41,7 @@ int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const RadialM
     }
   }
   // |residual| of a normal error: median = 0.6745 sigma.
-  const double sigma = 1.4826 * median_abs(all);
+  const double sigma = kMadToSigma * upper_median(all);
   const double limit = std::max(opt.outlier_sigma * sigma, opt.outlier_min_px);
   int removed = 0;
   std::vector<GridLine> kept;
@@ -75,12 +68,16 @@ int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const RadialM
 }
 
 nlohmann::json family_json(const FamilyResiduals& f, bool detail) {
-  nlohmann::json j = {{"count", f.all.count}, {"max", f.all.max}, {"mean", f.all.mean}, {"rms", f.all.rms}};
+  nlohmann::json j = {
+      {"count", f.all.count}, {"max", f.all.max}, {"mean", f.all.mean}, {"rms", f.all.rms}};
   if (detail) {
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& l : f.lines) {
-      lines.push_back({{"index", l.index}, {"count", l.stats.count}, {"max", l.stats.max},
-                       {"mean", l.stats.mean}, {"rms", l.stats.rms}});
+      lines.push_back({{"index", l.index},
+                       {"count", l.stats.count},
+                       {"max", l.stats.max},
+                       {"mean", l.stats.mean},
+                       {"rms", l.stats.rms}});
     }
     nlohmann::json pts = nlohmann::json::array();
     for (const auto& p : f.points) pts.push_back({p.radius, p.residual});
@@ -91,12 +88,15 @@ nlohmann::json family_json(const FamilyResiduals& f, bool detail) {
 }
 
 nlohmann::json residuals_json(const Residuals& r, bool detail) {
-  return {{"horizontal", family_json(r.horizontal, detail)}, {"vertical", family_json(r.vertical, detail)}};
+  return {{"horizontal", family_json(r.horizontal, detail)},
+          {"vertical", family_json(r.vertical, detail)}};
 }
 
 }  // namespace
 
-nlohmann::json residual_summary_json(const Residuals& residuals) { return residuals_json(residuals, false); }
+nlohmann::json residual_summary_json(const Residuals& residuals) {
+  return residuals_json(residuals, false);
+}
 
 nlohmann::json dots_options_json(const DotsCalibrationOptions& o) {
   return {
@@ -173,13 +173,15 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
                                                   : find_center_coarse(out.lines);
     center = options.fine_center && !options.center
                  ? find_center_fine(out.lines, out.coarse_center,
-                                    max_corner_radius(out.coarse_center, w, h), options.fit, options.fine)
+                                    max_corner_radius(out.coarse_center, w, h), options.fit,
+                                    options.fine)
                  : out.coarse_center;
     out.timing.center += ms_since(t);
     if (!(center.x >= 0 && center.x <= w - 1 && center.y >= 0 && center.y <= h - 1)) {
       std::ostringstream s;
       s << name << ": the centre of distortion (" << center.x << ", " << center.y
-        << ") is outside the " << w << "x" << h << " image: the lines show no consistent radial distortion";
+        << ") is outside the " << w << "x" << h
+        << " image: the lines show no consistent radial distortion";
       throw Error(s.str(), Error::kModel);
     }
     max_radius = max_corner_radius(center, w, h);
@@ -220,24 +222,29 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
       {"source", source},
       {"settings", dots_options_json(options)},
       {"dots", n_dots},
-      {"lines", {{"horizontal", out.lines.horizontal.size()}, {"vertical", out.lines.vertical.size()}}},
+      {"lines",
+       {{"horizontal", out.lines.horizontal.size()}, {"vertical", out.lines.vertical.size()}}},
       {"outliers_removed", out.outliers_removed},
       {"center_coarse", {out.coarse_center.x, out.coarse_center.y}},
       {"forward", out.fit.model.forward},
       {"forward_max_error_px", out.fit.forward_max_error},
-      {"residuals_px", {{"before", residual_summary_json(out.before)}, {"after", residual_summary_json(out.after)}}},
+      {"residuals_px",
+       {{"before", residual_summary_json(out.before)},
+        {"after", residual_summary_json(out.after)}}},
   };
   return out;
 }
 
-DotsCalibration calibrate_dots_file(const std::string& path, const DotsCalibrationOptions& options) {
+DotsCalibration calibrate_dots_file(const std::string& path,
+                                    const DotsCalibrationOptions& options) {
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
   } catch (const cv::Exception& e) {
     throw Error(path + ": cannot read the image (" + e.what() + ")", Error::kInput);
   }
-  if (image.empty()) throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
+  if (image.empty())
+    throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
   return calibrate_dots(image, options, path);
 }
 
@@ -252,13 +259,18 @@ nlohmann::json dots_report(const DotsCalibration& c, const DotsCalibrationOption
       {"detection",
        {{"dots", d.dots.size()},
         {"components", d.components},
-        {"rejected", {{"border_or_shaded", d.rejected_border}, {"size", d.rejected_size},
-                      {"shape", d.rejected_shape}, {"misplaced", d.rejected_misplaced}}},
+        {"rejected",
+         {{"border_or_shaded", d.rejected_border},
+          {"size", d.rejected_size},
+          {"shape", d.rejected_shape},
+          {"misplaced", d.rejected_misplaced}}},
         {"polarity", polarity_text(d.polarity)},
         {"threshold", d.threshold},
         {"threshold_from_otsu", d.otsu},
-        {"background", {{"sigma_px", d.background.sigma}, {"closing_px", d.background.closing * d.background.factor},
-                        {"reduction", d.background.factor}}},
+        {"background",
+         {{"sigma_px", d.background.sigma},
+          {"closing_px", d.background.closing * d.background.factor},
+          {"reduction", d.background.factor}}},
         {"searched_fraction", d.valid_fraction},
         {"median_area_px", d.median_area},
         {"pitch_px", d.pitch}}},
@@ -268,20 +280,26 @@ nlohmann::json dots_report(const DotsCalibration& c, const DotsCalibrationOption
         {"horizontal_lines", c.lines.horizontal.size()},
         {"vertical_lines", c.lines.vertical.size()},
         {"outliers_removed", c.outliers_removed}}},
-      {"center", {{"coarse", {c.coarse_center.x, c.coarse_center.y}},
-                  {"final", {c.lens.xcenter, c.lens.ycenter}},
-                  {"method", options.center            ? "given"
-                             : options.fine_center     ? "fine"
-                             : options.discorpy_center ? "coarse-midpoint (discorpy)"
-                                                       : "coarse"}}},
+      {"center",
+       {{"coarse", {c.coarse_center.x, c.coarse_center.y}},
+        {"final", {c.lens.xcenter, c.lens.ycenter}},
+        {"method", options.center            ? "given"
+                   : options.fine_center     ? "fine"
+                   : options.discorpy_center ? "coarse-midpoint (discorpy)"
+                                             : "coarse"}}},
       {"backward", c.fit.model.backward},
       {"forward", c.fit.model.forward},
       {"forward_max_error_px", c.fit.forward_max_error},
       {"least_squares_rows", c.fit.equations},
       {"monotonic", {{"ok", c.monotonic.ok}, {"max_radius_px", c.monotonic.max_radius}}},
-      {"residuals_px", {{"before", residuals_json(c.before, true)}, {"after", residuals_json(c.after, true)}}},
-      {"timing_ms", {{"detect", c.timing.detect}, {"group", c.timing.group}, {"center", c.timing.center},
-                     {"fit", c.timing.fit}, {"total", c.timing.total}}},
+      {"residuals_px",
+       {{"before", residuals_json(c.before, true)}, {"after", residuals_json(c.after, true)}}},
+      {"timing_ms",
+       {{"detect", c.timing.detect},
+        {"group", c.timing.group},
+        {"center", c.timing.center},
+        {"fit", c.timing.fit},
+        {"total", c.timing.total}}},
   };
 }
 

@@ -2,16 +2,15 @@
 // Single dot-pattern image -> radial lens model (Vo et al., Optics Express 23, 2015): the driver.
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-
-#include "dots_detect.h"
-#include "lens_model.h"
-#include "line_grouping.h"
-#include "radial_fit.h"
+#include "calib/dots_detect.h"
+#include "calib/line_grouping.h"
+#include "calib/radial_fit.h"
+#include "host/lens/lens_model.h"
 
 namespace ldc {
 
@@ -19,7 +18,7 @@ namespace ldc {
 struct DotsCalibrationOptions {
   DotDetectOptions detect;
   LineGroupingOptions grouping;
-  RadialFitOptions fit;
+  VoFitOptions fit;
   /// Refine the coarse centre by a pattern search on the straightness of the corrected lines.
   /// Off by default: on the sample images the criterion is flat to within a few px and the
   /// coarse (curvature) centre is already at its minimum to < 1 px.
@@ -37,8 +36,8 @@ struct DotsCalibrationOptions {
   double outlier_sigma = 6.0;
   double outlier_min_px = 0.3;
   int outlier_passes = 2;
-  int min_dots = 20;   ///< fewer detected dots is an error
-  int min_lines = 5;   ///< fewer lines in either family is an error
+  int min_dots = 20;  ///< fewer detected dots is an error
+  int min_lines = 5;  ///< fewer lines in either family is an error
 };
 
 /// Stage timings, ms.
@@ -48,17 +47,17 @@ struct DotsTiming {
 
 /// The result: the lens and everything measured on the way (plain data, for reports and tests).
 struct DotsCalibration {
-  LensModel lens;            ///< kRadial, kUndistortedToDistorted (discorpy "backward")
+  LensModel lens;  ///< kRadial, kUndistortedToDistorted (discorpy "backward")
   DotDetection detection;
-  GroupedLines lines;        ///< the grouped distorted dots of the final fit (outliers removed)
+  GroupedLines lines;  ///< the grouped distorted dots of the final fit (outliers removed)
   cv::Point2d coarse_center;
-  RadialFit fit;
-  Residuals before;          ///< straightness of the distorted lines
-  Residuals after;           ///< straightness of the lines corrected by the backward model
+  VoRadialFit fit;
+  Residuals before;  ///< straightness of the distorted lines
+  Residuals after;   ///< straightness of the lines corrected by the backward model
   int outliers_removed = 0;
   RadialMonotonic monotonic;
   DotsTiming timing;
-  std::string source;        ///< image path (or a label), for provenance
+  std::string source;  ///< image path (or a label), for provenance
 };
 
 /// Calibrates from one dot-pattern image (8/16-bit, one or three channels). Throws ldc::Error:
@@ -69,7 +68,8 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
                                const std::string& source = "");
 
 /// Reads the image (ldc::Error(kInput) naming it if unreadable) and calibrates.
-DotsCalibration calibrate_dots_file(const std::string& path, const DotsCalibrationOptions& options = {});
+DotsCalibration calibrate_dots_file(const std::string& path,
+                                    const DotsCalibrationOptions& options = {});
 
 /// The options as JSON (the "settings" of reports and provenance).
 nlohmann::json dots_options_json(const DotsCalibrationOptions& options);
@@ -80,7 +80,8 @@ nlohmann::json residual_summary_json(const Residuals& residuals);
 /// Full report: detection, grouping, centre, coefficients (backward and forward), residuals
 /// before/after per family, per line and per dot (radius, residual), timings.
 /// Format "ldc-dots-report", version kDotsReportVersion.
-nlohmann::json dots_report(const DotsCalibration& calibration, const DotsCalibrationOptions& options);
+nlohmann::json dots_report(const DotsCalibration& calibration,
+                           const DotsCalibrationOptions& options);
 
 /// Version of the dots report format.
 constexpr int kDotsReportVersion = 1;

@@ -1,46 +1,36 @@
 // SPDX-License-Identifier: Apache-2.0
 // Dot-target detection: background normalization, binarization, dot selection, sub-pixel centroids.
-#include "dots_detect.h"
+#include "calib/dots_detect.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include <opencv2/imgproc.hpp>
+#include "host/util/stats.h"
 
 namespace ldc {
 namespace {
 
-// Median (upper for even sizes); reorders v.
-double median_inplace(std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
 // q-quantile (0..1) of v (copied, partially sorted).
 double quantile_of(std::vector<float> v, double q) {
   if (v.empty()) return 0.0;
-  const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
+  const auto k =
+      static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * static_cast<double>(v.size() - 1));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return static_cast<double>(v[k]);
 }
 
 const char* polarity_name(DotPolarity p) {
   switch (p) {
-    case DotPolarity::kAuto: return "auto";
-    case DotPolarity::kDark: return "dark";
-    case DotPolarity::kBright: return "bright";
+    case DotPolarity::kAuto:
+      return "auto";
+    case DotPolarity::kDark:
+      return "dark";
+    case DotPolarity::kBright:
+      return "bright";
   }
   return "?";
 }
@@ -52,12 +42,14 @@ std::string DotDetection::describe() const {
   s << "searched " << static_cast<int>(std::lround(valid_fraction * 100.0)) << "% of the "
     << image_width << "x" << image_height << " image for " << polarity_name(polarity)
     << " dots (background sigma " << background.sigma << " px"
-    << (background.closing > 1 ? ", closing " + std::to_string(background.closing * background.factor) + " px" : std::string())
-    << ", contrast threshold " << threshold
-    << (otsu ? " from Otsu" : " given") << "): " << components << " components, rejected "
-    << rejected_border << " at the border or shaded, " << rejected_size << " by size (median area "
-    << median_area << " px), " << rejected_shape << " by shape, " << rejected_misplaced
-    << " misplaced; " << dots.size() << " dots kept";
+    << (background.closing > 1
+            ? ", closing " + std::to_string(background.closing * background.factor) + " px"
+            : std::string())
+    << ", contrast threshold " << threshold << (otsu ? " from Otsu" : " given")
+    << "): " << components << " components, rejected " << rejected_border
+    << " at the border or shaded, " << rejected_size << " by size (median area " << median_area
+    << " px), " << rejected_shape << " by shape, " << rejected_misplaced << " misplaced; "
+    << dots.size() << " dots kept";
   return s.str();
 }
 
@@ -127,14 +119,14 @@ double median_nearest_distance(const std::vector<cv::Point2d>& points) {
     y1 = std::max(y1, p.y);
   }
   // A cell of about the mean spacing; the search grows until a neighbour is found.
-  const double cell =
-      std::max(1.0, std::sqrt((x1 - x0 + 1.0) * (y1 - y0 + 1.0) / static_cast<double>(points.size())));
+  const double cell = std::max(
+      1.0, std::sqrt((x1 - x0 + 1.0) * (y1 - y0 + 1.0) / static_cast<double>(points.size())));
   const PointIndex index(points, cell);
   std::vector<double> nn;
   nn.reserve(points.size());
   const double limit = std::hypot(x1 - x0, y1 - y0) + 1.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    for (double r = cell; ; r *= 2.0) {
+    for (double r = cell;; r *= 2.0) {
       const int j = index.nearest(points[i], r, static_cast<int>(i));
       if (j >= 0) {
         nn.push_back(cv::norm(points[static_cast<std::size_t>(j)] - points[i]));
@@ -143,7 +135,7 @@ double median_nearest_distance(const std::vector<cv::Point2d>& points) {
       if (r > limit) break;
     }
   }
-  return median_of(nn);
+  return upper_median(nn);
 }
 
 BackgroundSpec BackgroundSpec::low_pass(double sigma) {
@@ -169,7 +161,8 @@ Background::Background(const cv::Mat& gray, const BackgroundSpec& spec)
   // An integer factor with exact division keeps cv::resize on its fast area-averaging path.
   factor_ = std::clamp(spec.factor, 1, std::max(1, std::min(gray.cols, gray.rows) / 8));
   const int ws = std::max(1, gray.cols / factor_), hs = std::max(1, gray.rows / factor_);
-  const cv::Mat roi = gray(cv::Rect(0, 0, std::min(gray.cols, ws * factor_), std::min(gray.rows, hs * factor_)));
+  const cv::Mat roi =
+      gray(cv::Rect(0, 0, std::min(gray.cols, ws * factor_), std::min(gray.rows, hs * factor_)));
   cv::Mat reduced;
   if (factor_ > 1) {
     cv::resize(roi, reduced, cv::Size(ws, hs), 0, 0, cv::INTER_AREA);
@@ -178,9 +171,11 @@ Background::Background(const cv::Mat& gray, const BackgroundSpec& spec)
   }
   reduced.convertTo(small_, CV_32F);
   if (spec.closing > 1 && spec.polarity != DotPolarity::kAuto) {
-    const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(spec.closing, spec.closing));
-    cv::morphologyEx(small_, small_, spec.polarity == DotPolarity::kDark ? cv::MORPH_CLOSE : cv::MORPH_OPEN,
-                     kernel, cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+    const cv::Mat kernel =
+        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(spec.closing, spec.closing));
+    cv::morphologyEx(small_, small_,
+                     spec.polarity == DotPolarity::kDark ? cv::MORPH_CLOSE : cv::MORPH_OPEN, kernel,
+                     cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
   }
   const double s = spec.sigma / factor_;
   if (s > 0) {
@@ -245,8 +240,10 @@ double Background::at(double x, double y) const {
   const int u0 = std::min(static_cast<int>(u), std::max(0, ws - 2)), u1 = std::min(u0 + 1, ws - 1);
   const int v0 = std::min(static_cast<int>(v), std::max(0, hs - 2)), v1 = std::min(v0 + 1, hs - 1);
   const double wu = u - u0, wv = v - v0;
-  const double a = small_.at<float>(v0, u0) + wu * (small_.at<float>(v0, u1) - small_.at<float>(v0, u0));
-  const double b = small_.at<float>(v1, u0) + wu * (small_.at<float>(v1, u1) - small_.at<float>(v1, u0));
+  const double a =
+      small_.at<float>(v0, u0) + wu * (small_.at<float>(v0, u1) - small_.at<float>(v0, u0));
+  const double b =
+      small_.at<float>(v1, u0) + wu * (small_.at<float>(v1, u1) - small_.at<float>(v1, u0));
   return a + wv * (b - a);
 }
 
@@ -275,7 +272,8 @@ void accumulate_ratio(const cv::Mat& gray, const Background& bg, double floor_va
       const double b = brow[static_cast<std::size_t>(x)];
       if (b < floor_value) continue;
       h->valid += 1;
-      const int k = std::min(kRatioBins - 1, static_cast<int>(static_cast<double>(gp[x]) / b * scale));
+      const int k =
+          std::min(kRatioBins - 1, static_cast<int>(static_cast<double>(gp[x]) / b * scale));
       h->bins[static_cast<std::size_t>(std::max(0, k))] += 1;
     }
   }
@@ -285,8 +283,12 @@ RatioHistogram ratio_histogram(const cv::Mat& gray, const Background& bg, double
                                int step) {
   RatioHistogram h;
   switch (gray.depth()) {
-    case CV_8U: accumulate_ratio<std::uint8_t>(gray, bg, floor_value, step, &h); break;
-    case CV_16U: accumulate_ratio<std::uint16_t>(gray, bg, floor_value, step, &h); break;
+    case CV_8U:
+      accumulate_ratio<std::uint8_t>(gray, bg, floor_value, step, &h);
+      break;
+    case CV_16U:
+      accumulate_ratio<std::uint16_t>(gray, bg, floor_value, step, &h);
+      break;
     default: {
       cv::Mat f;
       gray.convertTo(f, CV_32F);
@@ -348,7 +350,8 @@ cv::Mat normalize_background(const cv::Mat& gray, const BackgroundSpec& spec, Do
                              double valid_background_fraction, DotPolarity* resolved) {
   const Background bg(gray, spec);
   const double floor_value = std::max(bg.bright() * valid_background_fraction, 1e-12);
-  if (polarity == DotPolarity::kAuto) polarity = polarity_from(ratio_histogram(gray, bg, floor_value, 4));
+  if (polarity == DotPolarity::kAuto)
+    polarity = polarity_from(ratio_histogram(gray, bg, floor_value, 4));
   if (resolved) *resolved = polarity;
   cv::Mat image;
   gray.convertTo(image, CV_32F);
@@ -360,8 +363,9 @@ cv::Mat normalize_background(const cv::Mat& gray, const BackgroundSpec& spec, Do
     float* cp = contrast.ptr<float>(y);
     for (int x = 0; x < gray.cols; ++x) {
       const double b = brow[static_cast<std::size_t>(x)];
-      cp[x] = b < floor_value ? 0.0f
-                              : static_cast<float>(std::clamp(contrast_of(ip[x], b, polarity), 0.0, 1.0));
+      cp[x] = b < floor_value
+                  ? 0.0f
+                  : static_cast<float>(std::clamp(contrast_of(ip[x], b, polarity), 0.0, 1.0));
     }
   }
   return contrast;
@@ -421,7 +425,8 @@ void extract_runs(const cv::Mat& gray, const Background& bg, double floor_value,
                   DotPolarity polarity, std::vector<Run>* runs, std::vector<int>* row_start) {
   std::vector<float> limit(static_cast<std::size_t>(gray.cols));
   std::vector<std::uint8_t> on(static_cast<std::size_t>(gray.cols) + 1);
-  const auto factor = static_cast<float>(polarity == DotPolarity::kDark ? 1.0 - threshold : 1.0 + threshold);
+  const auto factor =
+      static_cast<float>(polarity == DotPolarity::kDark ? 1.0 - threshold : 1.0 + threshold);
   const auto fl = static_cast<float>(floor_value);
   const bool dark = polarity == DotPolarity::kDark;
   row_start->assign(static_cast<std::size_t>(gray.rows) + 1, 0);
@@ -429,12 +434,17 @@ void extract_runs(const cv::Mat& gray, const Background& bg, double floor_value,
   for (int y = 0; y < gray.rows; ++y) {
     (*row_start)[static_cast<std::size_t>(y)] = static_cast<int>(runs->size());
     bg.row(y, limit.data());
-    for (auto& l : limit) l = l < fl ? (dark ? -1.0f : std::numeric_limits<float>::max()) : l * factor;
+    for (auto& l : limit)
+      l = l < fl ? (dark ? -1.0f : std::numeric_limits<float>::max()) : l * factor;
     const T* gp = gray.ptr<T>(y);
     if (dark) {
-      for (int x = 0; x < gray.cols; ++x) on[static_cast<std::size_t>(x)] = static_cast<float>(gp[x]) < limit[static_cast<std::size_t>(x)];
+      for (int x = 0; x < gray.cols; ++x)
+        on[static_cast<std::size_t>(x)] =
+            static_cast<float>(gp[x]) < limit[static_cast<std::size_t>(x)];
     } else {
-      for (int x = 0; x < gray.cols; ++x) on[static_cast<std::size_t>(x)] = static_cast<float>(gp[x]) > limit[static_cast<std::size_t>(x)];
+      for (int x = 0; x < gray.cols; ++x)
+        on[static_cast<std::size_t>(x)] =
+            static_cast<float>(gp[x]) > limit[static_cast<std::size_t>(x)];
     }
     on[static_cast<std::size_t>(gray.cols)] = 0;  // sentinel
     for (int x = 0; x < gray.cols; ++x) {
@@ -460,7 +470,8 @@ std::vector<Component> label_runs(std::vector<Run>& runs, const std::vector<int>
     for (int b = row_start[y]; b < row_start[y + 1]; ++b) {
       const Run& rb = runs[static_cast<std::size_t>(b)];
       while (a < a_end && runs[static_cast<std::size_t>(a)].x1 < rb.x0 - 1) ++a;
-      for (int k = a; k < a_end && runs[static_cast<std::size_t>(k)].x0 <= rb.x1 + 1; ++k) unite(runs, k, b);
+      for (int k = a; k < a_end && runs[static_cast<std::size_t>(k)].x0 <= rb.x1 + 1; ++k)
+        unite(runs, k, b);
     }
   }
   std::vector<int> slot(runs.size(), -1);
@@ -522,7 +533,8 @@ bool weighted_centroid(const cv::Mat& gray, const Background& bg, const cv::Rect
 }
 
 // One detection pass with a fixed background estimate.
-DotDetection detect_pass(const cv::Mat& gray, const BackgroundSpec& spec, const DotDetectOptions& opt) {
+DotDetection detect_pass(const cv::Mat& gray, const BackgroundSpec& spec,
+                         const DotDetectOptions& opt) {
   DotDetection det;
   det.image_width = gray.cols;
   det.image_height = gray.rows;
@@ -542,10 +554,12 @@ DotDetection detect_pass(const cv::Mat& gray, const BackgroundSpec& spec, const 
   std::vector<int> row_start;
   switch (gray.depth()) {
     case CV_8U:
-      extract_runs<std::uint8_t>(gray, bg, floor_value, det.threshold, det.polarity, &runs, &row_start);
+      extract_runs<std::uint8_t>(gray, bg, floor_value, det.threshold, det.polarity, &runs,
+                                 &row_start);
       break;
     case CV_16U:
-      extract_runs<std::uint16_t>(gray, bg, floor_value, det.threshold, det.polarity, &runs, &row_start);
+      extract_runs<std::uint16_t>(gray, bg, floor_value, det.threshold, det.polarity, &runs,
+                                  &row_start);
       break;
     default: {
       cv::Mat f;
@@ -595,14 +609,15 @@ DotDetection detect_pass(const cv::Mat& gray, const BackgroundSpec& spec, const 
       continue;
     }
     const double mx = c.sx / c.n, my = c.sy / c.n;
-    const double cxx = c.sxx / c.n - mx * mx, cyy = c.syy / c.n - my * my, cxy = c.sxy / c.n - mx * my;
+    const double cxx = c.sxx / c.n - mx * mx, cyy = c.syy / c.n - my * my,
+                 cxy = c.sxy / c.n - mx * my;
     const double tr = 0.5 * (cxx + cyy);
     const double disc = std::sqrt(std::max(0.0, 0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy));
     const double l1 = tr + disc, l2 = std::max(tr - disc, 1e-12);
     cands.push_back({&c, std::sqrt(l1 / l2)});
     areas.push_back(c.n);
   }
-  det.median_area = median_of(areas);
+  det.median_area = upper_median(areas);
 
   // Intensity-weighted centroids of the plausible components (area within a factor
   // kBroadSize of the median): contrast above half the threshold, in the centroid window.
@@ -621,9 +636,17 @@ DotDetection detect_pass(const cv::Mat& gray, const BackgroundSpec& spec, const 
     cv::Point2d centre;
     bool ok = false;
     switch (gray.depth()) {
-      case CV_8U: ok = weighted_centroid<std::uint8_t>(gray, bg, {x0, y0, x1 - x0 + 1, y1 - y0 + 1}, det.polarity, low, &centre); break;
-      case CV_16U: ok = weighted_centroid<std::uint16_t>(gray, bg, {x0, y0, x1 - x0 + 1, y1 - y0 + 1}, det.polarity, low, &centre); break;
-      default: ok = weighted_centroid<float>(gray, bg, {x0, y0, x1 - x0 + 1, y1 - y0 + 1}, det.polarity, low, &centre);
+      case CV_8U:
+        ok = weighted_centroid<std::uint8_t>(gray, bg, {x0, y0, x1 - x0 + 1, y1 - y0 + 1},
+                                             det.polarity, low, &centre);
+        break;
+      case CV_16U:
+        ok = weighted_centroid<std::uint16_t>(gray, bg, {x0, y0, x1 - x0 + 1, y1 - y0 + 1},
+                                              det.polarity, low, &centre);
+        break;
+      default:
+        ok = weighted_centroid<float>(gray, bg, {x0, y0, x1 - x0 + 1, y1 - y0 + 1}, det.polarity,
+                                      low, &centre);
     }
     if (!ok) continue;
     dots.push_back({centre.x, centre.y, c.n, cand.ratio});
@@ -652,8 +675,8 @@ DotDetection detect_pass(const cv::Mat& gray, const BackgroundSpec& spec, const 
       nr.push_back(dots[static_cast<std::size_t>(j)].axis_ratio);
     });
     const bool enough = na.size() >= 3;
-    local_area[i] = enough ? median_inplace(na) : det.median_area;
-    local_ratio[i] = enough ? median_inplace(nr) : 1.0;
+    local_area[i] = enough ? upper_median(na) : det.median_area;
+    local_ratio[i] = enough ? upper_median(nr) : 1.0;
     if (std::abs(dots[i].area / local_area[i] - 1.0) > opt.size_ratio) {
       drop[i] = 1;
       ++det.rejected_size;
@@ -708,7 +731,8 @@ DotDetection detect_dots(const cv::Mat& gray_in, const DotDetectOptions& options
     cv::cvtColor(gray_in, gray, cv::COLOR_BGRA2GRAY);
   }
   // The passes read 8-bit, 16-bit or float pixels.
-  if (gray.depth() != CV_8U && gray.depth() != CV_16U && gray.depth() != CV_32F) gray.convertTo(gray, CV_32F);
+  if (gray.depth() != CV_8U && gray.depth() != CV_16U && gray.depth() != CV_32F)
+    gray.convertTo(gray, CV_32F);
   if (options.background_sigma > 0) {
     return detect_pass(gray, BackgroundSpec::low_pass(options.background_sigma), options);
   }

@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace ldc {
 
@@ -18,9 +17,9 @@ enum class DotPolarity { kAuto, kDark, kBright };
 /// How a background is estimated: optionally a grey closing (dark dots) or opening (bright dots)
 /// that erases the dots, then a Gaussian low-pass; both on a copy reduced by an integer factor.
 struct BackgroundSpec {
-  int factor = 1;        ///< reduction factor (exact integer area averaging)
-  int closing = 0;       ///< closing/opening square size in reduced px; 0 = none
-  double sigma = 20.0;   ///< Gaussian sigma, full-resolution px
+  int factor = 1;       ///< reduction factor (exact integer area averaging)
+  int closing = 0;      ///< closing/opening square size in reduced px; 0 = none
+  double sigma = 20.0;  ///< Gaussian sigma, full-resolution px
   DotPolarity polarity = DotPolarity::kDark;  ///< which way the closing goes (kAuto = none)
 
   /// A plain low-pass of sigma `sigma` (factor about sigma / 4, no closing).
@@ -62,9 +61,9 @@ struct DotDetectOptions {
 
 /// One detected dot. Coordinates are pixels, pixel centres at integers (OpenCV convention).
 struct Dot {
-  double x = 0, y = 0;     ///< intensity-weighted centroid
-  double area = 0;         ///< binary area, px
-  double axis_ratio = 1;   ///< major / minor axis of the moment ellipse
+  double x = 0, y = 0;    ///< intensity-weighted centroid
+  double area = 0;        ///< binary area, px
+  double axis_ratio = 1;  ///< major / minor axis of the moment ellipse
 };
 
 /// Result of detect_dots: the dots and what the detector saw, for messages and reports.
@@ -72,17 +71,17 @@ struct DotDetection {
   std::vector<Dot> dots;
   int image_width = 0, image_height = 0;
   DotPolarity polarity = DotPolarity::kDark;  ///< the polarity used (resolved when kAuto)
-  BackgroundSpec background;    ///< background estimate of the final pass
-  double threshold = 0;         ///< contrast threshold used
-  bool otsu = true;             ///< threshold came from Otsu
-  double valid_fraction = 0;    ///< fraction of the image that was searched
-  double median_area = 0;       ///< median dot area, px
-  double pitch = 0;             ///< median nearest-neighbour distance, px
-  int components = 0;           ///< connected components above the threshold
-  int rejected_border = 0;      ///< touching the image or the unlit region, or shaded
-  int rejected_size = 0;        ///< area outside the size window (or below min_area)
-  int rejected_shape = 0;       ///< axis ratio too large
-  int rejected_misplaced = 0;   ///< nearest-neighbour distance off the pitch
+  BackgroundSpec background;                  ///< background estimate of the final pass
+  double threshold = 0;                       ///< contrast threshold used
+  bool otsu = true;                           ///< threshold came from Otsu
+  double valid_fraction = 0;                  ///< fraction of the image that was searched
+  double median_area = 0;                     ///< median dot area, px
+  double pitch = 0;                           ///< median nearest-neighbour distance, px
+  int components = 0;                         ///< connected components above the threshold
+  int rejected_border = 0;                    ///< touching the image or the unlit region, or shaded
+  int rejected_size = 0;                      ///< area outside the size window (or below min_area)
+  int rejected_shape = 0;                     ///< axis ratio too large
+  int rejected_misplaced = 0;                 ///< nearest-neighbour distance off the pitch
   /// One line for error messages: where the detector looked and with which threshold.
   std::string describe() const;
 };
@@ -149,8 +148,8 @@ class Background {
   int factor_ = 1;
   int width_ = 0, height_ = 0;
   double bright_ = 0;
-  std::vector<int> col_index_;    ///< per full-res column: left reduced column
-  std::vector<float> col_weight_; ///< per full-res column: weight of the right reduced column
+  std::vector<int> col_index_;     ///< per full-res column: left reduced column
+  std::vector<float> col_weight_;  ///< per full-res column: weight of the right reduced column
 };
 
 /// Contrast image of `gray`: |1 - gray / background| with the sign chosen by `polarity` (dots

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Dot grid -> grouped horizontal and vertical lines: slope, tracing, parabola fit, residual dots.
-#include "line_grouping.h"
+#include "calib/line_grouping.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -9,19 +10,11 @@
 #include <numeric>
 #include <sstream>
 
-#include <Eigen/Dense>
-
-#include "dots_detect.h"
+#include "calib/dots_detect.h"
+#include "host/util/stats.h"
 
 namespace ldc {
 namespace {
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 // Running and across-line coordinates of p for a family, relative to origin.
 inline double run_of(const cv::Point2d& p, bool horizontal, const cv::Point2d& o) {
@@ -132,14 +125,15 @@ std::vector<int> index_lines(const std::vector<double>& positions) {
   std::vector<int> idx(positions.size(), 0);
   if (positions.size() < 2) return idx;
   std::vector<double> gaps;
-  for (std::size_t k = 1; k < positions.size(); ++k) gaps.push_back(positions[k] - positions[k - 1]);
+  for (std::size_t k = 1; k < positions.size(); ++k)
+    gaps.push_back(positions[k] - positions[k - 1]);
   for (std::size_t k = 1; k < positions.size(); ++k) {
     const std::size_t g = k - 1;
     std::vector<double> near;
     for (std::size_t m = g >= 3 ? g - 3 : 0; m < std::min(gaps.size(), g + 4); ++m) {
       if (m != g) near.push_back(gaps[m]);
     }
-    const double local = near.empty() ? gaps[g] : median_of(near);
+    const double local = near.empty() ? gaps[g] : upper_median(near);
     const int inc = local > 0 ? std::max(1, static_cast<int>(std::lround(gaps[g] / local))) : 1;
     idx[k] = idx[k - 1] + inc;
   }
@@ -329,7 +323,8 @@ GroupedLines group_lines(const std::vector<cv::Point2d>& points, double pitch,
   if (pitch <= 0 || !estimate_slopes(points, pitch, &out.hor_slope, &out.ver_slope)) return out;
   const PointIndex index(points, pitch);
   const double nh = std::hypot(1.0, out.hor_slope), nv = std::hypot(1.0, out.ver_slope);
-  out.horizontal = trace_family(points, index, pitch, {1.0 / nh, out.hor_slope / nh}, true, options);
+  out.horizontal =
+      trace_family(points, index, pitch, {1.0 / nh, out.hor_slope / nh}, true, options);
   out.vertical = trace_family(points, index, pitch, {out.ver_slope / nv, 1.0 / nv}, false, options);
   remove_residual_dots(&out.horizontal, true, options.residual_px);
   remove_residual_dots(&out.vertical, false, options.residual_px);

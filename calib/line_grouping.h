@@ -2,10 +2,9 @@
 // Dot grid -> grouped horizontal and vertical lines: slope, tracing, parabola fit, residual dots.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace ldc {
 
@@ -21,9 +20,9 @@ struct GridLine {
 struct GroupedLines {
   std::vector<GridLine> horizontal;  ///< sorted by index
   std::vector<GridLine> vertical;    ///< sorted by index
-  double hor_slope = 0;  ///< dy/dx of the horizontal lines at the centre of the target
-  double ver_slope = 0;  ///< dx/dy of the vertical lines at the centre of the target
-  double pitch = 0;      ///< dot spacing used for tracing, px
+  double hor_slope = 0;              ///< dy/dx of the horizontal lines at the centre of the target
+  double ver_slope = 0;              ///< dx/dy of the vertical lines at the centre of the target
+  double pitch = 0;                  ///< dot spacing used for tracing, px
 };
 
 /// A parabola across one line: horizontal lines y = a x^2 + b x + c, vertical lines

@@ -1,30 +1,27 @@
 // SPDX-License-Identifier: Apache-2.0
 // Single line-grid image -> radial lens model (S.-B. Cho's template of straight, parallel,
 // perpendicular lines).
-#include "lines_calibrator.h"
+#include "calib/lines_calibrator.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <sstream>
-
-#include <Eigen/Dense>
 #include <opencv2/core/optim.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
-#include "error.h"
+#include "host/util/error.h"
+#include "host/util/stats.h"
+#include "host/util/timing.h"
 
 namespace ldc {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
+using Clock = SteadyClock;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Objective value of a model that cannot correct some points (keeps Nelder-Mead away).
@@ -129,13 +126,6 @@ std::string describe_cho(const ChoModel& m) {
 double lambda_min(double a, double b, double c) {
   // Smallest eigenvalue of [[a, b], [b, c]].
   return 0.5 * (a + c) - std::sqrt(0.25 * (a - c) * (a - c) + b * b);
-}
-
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
 }
 
 /// Nelder-Mead objective over normalized parameters (k1 R^2, k2 R^4[, dcx / R, dcy / R]).
@@ -244,7 +234,7 @@ int remove_outliers(GroupedLines* lines, const ChoModel& m, const LinesCalibrati
       }
     }
   }
-  const double sigma = 1.4826 * median_of(all);
+  const double sigma = kMadToSigma * upper_median(all);
   const double limit = std::max(o.outlier_sigma * sigma, o.outlier_min_px);
   int removed = 0;
   std::vector<GridLine>* fams[2] = {&lines->horizontal, &lines->vertical};

@@ -3,17 +3,16 @@
 // perpendicular lines).
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-#include <opencv2/core.hpp>
-
-#include "lens_model.h"
-#include "line_grouping.h"
-#include "lines_extract.h"
-#include "radial_fit.h"
+#include "calib/line_grouping.h"
+#include "calib/lines_extract.h"
+#include "calib/radial_fit.h"
+#include "host/lens/lens_model.h"
 
 namespace ldc {
 

@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // Line-grid image -> sub-pixel points grouped into near-horizontal and near-vertical lines.
-#include "lines_extract.h"
+#include "calib/lines_extract.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include <Eigen/Dense>
-#include <opencv2/imgproc.hpp>
-
-#include "error.h"
+#include "host/util/error.h"
+#include "host/util/stats.h"
 
 namespace ldc {
 
@@ -135,13 +135,6 @@ std::vector<double> percentiles(const cv::Mat& f, const std::vector<double>& qs)
   return out;
 }
 
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
 /// Runs of line pixels (normalized value >= 0.5) across the lines of one family: down central
 /// columns (horizontal lines, down_columns) or along central rows. Averages 3 pixels along the
 /// line against noise. Returns the median run spacing (pitch) and run width; false if there are
@@ -190,8 +183,8 @@ bool measure_runs(const cv::Mat& n0, bool down_columns, double* pitch, double* w
     }
   }
   if (spacings.size() < 4) return false;
-  *pitch = median_of(spacings);
-  *width = median_of(widths);
+  *pitch = upper_median(spacings);
+  *width = upper_median(widths);
   return *pitch > 0 && *width > 0;
 }
 
@@ -641,8 +634,8 @@ LineExtraction extract_lines(const cv::Mat& image, const LineExtractOptions& o) 
   std::vector<double> sh, sv;
   for (const auto& p : out.horizontal_polys) sh.push_back(p.slope(0.5 * (image.cols - 1)));
   for (const auto& p : out.vertical_polys) sv.push_back(p.slope(0.5 * (image.rows - 1)));
-  out.lines.hor_slope = median_of(sh);
-  out.lines.ver_slope = median_of(sv);
+  out.lines.hor_slope = upper_median(sh);
+  out.lines.ver_slope = upper_median(sv);
   return out;
 }
 

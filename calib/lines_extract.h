@@ -2,12 +2,11 @@
 // Line-grid image -> sub-pixel points grouped into near-horizontal and near-vertical lines.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
-#include "line_grouping.h"
+#include "calib/line_grouping.h"
 
 namespace ldc {
 

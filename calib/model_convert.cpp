@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // Radial (discorpy) model conversion between the backward and the forward direction.
-#include "model_convert.h"
+#include "calib/model_convert.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
-
-#include "error.h"
+#include "host/util/error.h"
 
 namespace ldc {
 namespace {
@@ -60,8 +59,7 @@ std::vector<double> fit_radial(const std::vector<double>& r, const std::vector<d
   }
   const Eigen::VectorXd c = a.bdcSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(b);
   std::vector<double> k(static_cast<std::size_t>(num_coef));
-  for (int i = 0; i < num_coef; ++i)
-    k[static_cast<std::size_t>(i)] = c(i) / std::pow(scale, i);
+  for (int i = 0; i < num_coef; ++i) k[static_cast<std::size_t>(i)] = c(i) / std::pow(scale, i);
   return k;
 }
 
@@ -78,9 +76,11 @@ bool map_radius(const LensModel& lens, double r, double* rd) {
 ConversionResult convert_radial_direction(const LensModel& lens, int num_coef, int width,
                                           int height) {
   if (lens.kind != LensKind::kRadial)
-    throw Error("model conversion: only radial (discorpy) models have a forward and a backward "
-                "form; this lens is " + lens_kind_name(lens.kind),
-                Error::kUsage);
+    throw Error(
+        "model conversion: only radial (discorpy) models have a forward and a backward "
+        "form; this lens is " +
+            lens_kind_name(lens.kind),
+        Error::kUsage);
   if (num_coef < 1 || num_coef > 12)
     throw Error("model conversion: number of coefficients must be in 1..12 (got " +
                     std::to_string(num_coef) + ")",
@@ -141,8 +141,8 @@ ConversionResult convert_radial_direction(const LensModel& lens, int num_coef, i
   out.model = lens;
   out.model.image_width = width;
   out.model.image_height = height;
-  out.model.direction = backward ? MapDirection::kDistortedToUndistorted
-                                 : MapDirection::kUndistortedToDistorted;
+  out.model.direction =
+      backward ? MapDirection::kDistortedToUndistorted : MapDirection::kUndistortedToDistorted;
   out.model.radial = backward ? fit_radial(rd, ru, num_coef) : fit_radial(ru, rd, num_coef);
 
   // Backward-map difference as a function of the output radius, then over every output pixel.

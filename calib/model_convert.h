@@ -2,15 +2,15 @@
 // Radial (discorpy) model conversion between the backward and the forward direction.
 #pragma once
 
-#include "lens_model.h"
+#include "host/lens/lens_model.h"
 
 namespace ldc {
 
 /// A converted model and how far its backward map is from the original's.
 struct ConversionResult {
-  LensModel model;               ///< opposite direction, same centre, provenance records the fit
-  double max_map_error_px = 0;   ///< max over the output pixels of |map_converted - map_original|
-  double rms_map_error_px = 0;   ///< RMS of the same over all output pixels
+  LensModel model;              ///< opposite direction, same centre, provenance records the fit
+  double max_map_error_px = 0;  ///< max over the output pixels of |map_converted - map_original|
+  double rms_map_error_px = 0;  ///< RMS of the same over all output pixels
 };
 
 /// Converts a kRadial model to the opposite MapDirection by a least-squares fit of num_coef

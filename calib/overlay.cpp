@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // Diagnostic overlays: detected points and magnified residual vectors drawn on a view.
-#include "overlay.h"
+#include "calib/overlay.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "error.h"
-#include "file_util.h"
+#include "host/util/error.h"
+#include "host/util/file_util.h"
 
 namespace ldc {
 
@@ -66,7 +65,8 @@ cv::Mat draw_residual_overlay(const cv::Mat& image, const OverlayContent& conten
   int y = 0;
   for (const std::string& text : lines) {
     int baseline = 0;
-    const cv::Size ts = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, font_thick, &baseline);
+    const cv::Size ts =
+        cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, font_thick, &baseline);
     y += ts.height + baseline + 4;
     cv::rectangle(out, cv::Point(4, y - ts.height - 4), cv::Point(12 + ts.width, y + baseline),
                   cv::Scalar(0, 0, 0), cv::FILLED);
@@ -75,6 +75,5 @@ cv::Mat draw_residual_overlay(const cv::Mat& image, const OverlayContent& conten
   }
   return out;
 }
-
 
 }  // namespace ldc

@@ -2,12 +2,11 @@
 // Diagnostic overlays: detected points and magnified residual vectors drawn on a view.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
-#include "image_io.h"
+#include "host/util/image_io.h"
 
 namespace ldc {
 

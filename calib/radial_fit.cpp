@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Radial model fitting (Vo et al. 2015): centre of distortion, backward/forward polynomial, residuals.
-#include "radial_fit.h"
+// Radial model fitting (Vo et al. 2015): centre of distortion, backward/forward polynomial,
+// residuals.
+#include "calib/radial_fit.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -9,9 +11,7 @@
 #include <numeric>
 #include <sstream>
 
-#include <Eigen/Dense>
-
-#include "error.h"
+#include "host/util/error.h"
 
 namespace ldc {
 
@@ -23,7 +23,8 @@ double distort_radius(const std::vector<double>& backward, double r_u) {
 
 double distort_radius_slope(const std::vector<double>& backward, double r_u) {
   double d = 0;
-  for (std::size_t i = backward.size(); i-- > 0;) d = d * r_u + static_cast<double>(i + 1) * backward[i];
+  for (std::size_t i = backward.size(); i-- > 0;)
+    d = d * r_u + static_cast<double>(i + 1) * backward[i];
   return d;
 }
 
@@ -48,7 +49,8 @@ bool undistort_radius(const std::vector<double>& backward, double r_d, double* r
   return true;
 }
 
-bool undistort_point(const RadialModel& model, const cv::Point2d& distorted, cv::Point2d* undistorted) {
+bool undistort_point(const VoRadialModel& model, const cv::Point2d& distorted,
+                     cv::Point2d* undistorted) {
   const cv::Point2d v = distorted - model.center;
   const double r_d = std::hypot(v.x, v.y);
   if (r_d == 0) {
@@ -71,7 +73,9 @@ std::vector<Parabola> fit_parabolas(const std::vector<GridLine>& lines, bool hor
 
 namespace {
 
-const char* family_name(bool horizontal) { return horizontal ? "horizontal" : "vertical"; }
+const char* family_name(bool horizontal) {
+  return horizontal ? "horizontal" : "vertical";
+}
 
 // Weighted least squares y ~ sum_k c_k x^k (degree `deg`), x scaled for conditioning.
 std::vector<double> polyfit(const std::vector<double>& x, const std::vector<double>& y,
@@ -124,7 +128,8 @@ void zero_curvature_line(const std::vector<Parabola>& p, const std::vector<doubl
   // The bow of the most curved line, px: below kMinSagitta the image shows no distortion to fit.
   constexpr double kMinSagitta = 0.1;
   double sagitta = 0;
-  for (std::size_t i = 0; i < n; ++i) sagitta = std::max(sagitta, std::abs(p[i].a) * half_length[i] * half_length[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    sagitta = std::max(sagitta, std::abs(p[i].a) * half_length[i] * half_length[i]);
   // a(c) and b(c) over all lines (a is odd-ish in the distance from the centre: a cubic; b
   // carries the perspective trend: a quadratic), weighted by the precision of a (points x
   // length^4). The root of a(c) is polished from the linear estimate.
@@ -138,9 +143,10 @@ void zero_curvature_line(const std::vector<Parabola>& p, const std::vector<doubl
   const std::vector<double> fa = polyfit(c, a, w, 1);
   if (!(sagitta >= kMinSagitta) || !(std::abs(fa[1]) > 0) || !std::isfinite(fa[0] / fa[1])) {
     std::ostringstream s;
-    s << "centre of distortion: the " << family_name(horizontal)
-      << " lines are straight to within " << sagitta
-      << " px and their curvature shows no trend across the image (no measurable radial distortion)";
+    s << "centre of distortion: the " << family_name(horizontal) << " lines are straight to within "
+      << sagitta
+      << " px and their curvature shows no trend across the image (no measurable radial "
+         "distortion)";
     throw Error(s.str(), Error::kModel);
   }
   double root = -fa[0] / fa[1];
@@ -200,13 +206,18 @@ struct Family {
   const std::vector<GridLine>* lines = nullptr;
 };
 
-inline double run_c(const cv::Point2d& v, bool horizontal) { return horizontal ? v.x : v.y; }
-inline double across_c(const cv::Point2d& v, bool horizontal) { return horizontal ? v.y : v.x; }
+inline double run_c(const cv::Point2d& v, bool horizontal) {
+  return horizontal ? v.x : v.y;
+}
+inline double across_c(const cv::Point2d& v, bool horizontal) {
+  return horizontal ? v.y : v.x;
+}
 
 // Ideal lines from the distorted lines (Vo et al.): intercepts equally spaced with the spacing
 // and zero crossing of the central lines' intercepts; slopes from the zero-curvature slope (and,
 // with perspective, its linear trend with the intercept).
-std::vector<IdealLine> initial_ideal_lines(const Family& f, const cv::Point2d& center, bool perspective) {
+std::vector<IdealLine> initial_ideal_lines(const Family& f, const cv::Point2d& center,
+                                           bool perspective) {
   const std::vector<Parabola> par = fit_parabolas(*f.lines, f.horizontal, center);
   const std::size_t n = par.size();
   std::vector<std::size_t> order(n);
@@ -232,8 +243,8 @@ std::vector<IdealLine> initial_ideal_lines(const Family& f, const cv::Point2d& c
   }
   const double spacing = polyder(poly, j0);
   if (!std::isfinite(spacing) || std::abs(spacing) <= 0 || !std::isfinite(j0)) {
-    throw Error(std::string("radial fit: cannot estimate the spacing of the ") + family_name(f.horizontal) +
-                    " lines near the centre",
+    throw Error(std::string("radial fit: cannot estimate the spacing of the ") +
+                    family_name(f.horizontal) + " lines near the centre",
                 Error::kModel);
   }
   std::vector<double> call, ball;
@@ -254,7 +265,8 @@ std::vector<IdealLine> initial_ideal_lines(const Family& f, const cv::Point2d& c
 }
 
 // Ideal lines re-estimated from the corrected points of a family (relative to the centre).
-std::vector<IdealLine> refined_ideal_lines(const Family& f, const RadialModel& model, bool perspective) {
+std::vector<IdealLine> refined_ideal_lines(const Family& f, const VoRadialModel& model,
+                                           bool perspective) {
   struct LineSums {
     double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
   };
@@ -311,7 +323,8 @@ std::vector<IdealLine> refined_ideal_lines(const Family& f, const RadialModel& m
       icpt[i] = (s.sv - slope[i] * s.st) / s.n;
       weight[i] = s.n;
     }
-    // Projective spacing c = (alpha + beta j) / (1 + gamma j), linearized: c = alpha + beta j - gamma j c.
+    // Projective spacing c = (alpha + beta j) / (1 + gamma j), linearized: c = alpha + beta j -
+    // gamma j c.
     Eigen::MatrixXd a(static_cast<Eigen::Index>(n), 3);
     Eigen::VectorXd b(static_cast<Eigen::Index>(n));
     double jscale = 1;
@@ -372,8 +385,8 @@ std::vector<double> chebyshev_to_monomial(const Eigen::VectorXd& c, double range
 // Linear least squares for the backward coefficients from the rays' intersections with the
 // ideal lines (a Chebyshev basis in r_u keeps the normal equations well conditioned, so no
 // row matrix is stored). Returns the number of rows used.
-int solve_backward(const Family* fams, const std::vector<IdealLine>* ideal, const cv::Point2d& center,
-                   int num_coef, std::vector<double>* backward) {
+int solve_backward(const Family* fams, const std::vector<IdealLine>* ideal,
+                   const cv::Point2d& center, int num_coef, std::vector<double>* backward) {
   // Calls fn(r_u, weight, rhs) for every usable dot: rhs = weight * F(r_u) is the row.
   auto for_each_row = [&](auto&& fn) {
     for (int fi = 0; fi < 2; ++fi) {
@@ -424,7 +437,8 @@ int solve_backward(const Family* fams, const std::vector<IdealLine>* ideal, cons
   // Scale gauge: k0 = 1 (r_u -> k0 r_u rescales k_i by k0^-(i+1)).
   const double k0 = (*backward)[0];
   if (!(k0 > 0) || !std::isfinite(k0)) {
-    throw Error("radial fit: the least-squares solution has a non-positive scale (k0)", Error::kModel);
+    throw Error("radial fit: the least-squares solution has a non-positive scale (k0)",
+                Error::kModel);
   }
   double f = k0;
   for (auto& kk : *backward) {
@@ -441,14 +455,16 @@ cv::Point2d find_center_coarse(const GroupedLines& lines) {
     const auto& f = h ? lines.horizontal : lines.vertical;
     if (f.size() < 3) {
       std::ostringstream s;
-      s << "centre of distortion: need at least 3 " << family_name(h) << " lines, found " << f.size();
+      s << "centre of distortion: need at least 3 " << family_name(h) << " lines, found "
+        << f.size();
       throw Error(s.str(), Error::kModel);
     }
   }
   const cv::Point2d o = mean_point(lines);
   double ch = 0, bh = 0, cv_ = 0, bv = 0;
-  zero_curvature_line(fit_parabolas(lines.horizontal, true, o), half_lengths(lines.horizontal, true),
-                      point_counts(lines.horizontal), true, &ch, &bh);
+  zero_curvature_line(fit_parabolas(lines.horizontal, true, o),
+                      half_lengths(lines.horizontal, true), point_counts(lines.horizontal), true,
+                      &ch, &bh);
   zero_curvature_line(fit_parabolas(lines.vertical, false, o), half_lengths(lines.vertical, false),
                       point_counts(lines.vertical), false, &cv_, &bv);
   // y = bh x + ch and x = bv y + cv_ (relative to o).
@@ -464,7 +480,8 @@ cv::Point2d find_center_coarse_midpoint(const GroupedLines& lines) {
     const auto& f = h ? lines.horizontal : lines.vertical;
     if (f.size() < 3) {
       std::ostringstream s;
-      s << "centre of distortion: need at least 3 " << family_name(h) << " lines, found " << f.size();
+      s << "centre of distortion: need at least 3 " << family_name(h) << " lines, found "
+        << f.size();
       throw Error(s.str(), Error::kModel);
     }
     const std::vector<Parabola> p = fit_parabolas(f, h, cv::Point2d(0, 0));
@@ -485,10 +502,11 @@ cv::Point2d find_center_coarse_midpoint(const GroupedLines& lines) {
   return {x, b[0] * x + c[0]};
 }
 
-RadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, double max_radius,
-                     const RadialFitOptions& options) {
+VoRadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, double max_radius,
+                       const VoFitOptions& options) {
   if (options.num_coef < 1 || options.num_coef > 12) {
-    throw Error("radial fit: num_coef must be 1..12, got " + std::to_string(options.num_coef), Error::kUsage);
+    throw Error("radial fit: num_coef must be 1..12, got " + std::to_string(options.num_coef),
+                Error::kUsage);
   }
   for (bool h : {true, false}) {
     const auto& f = h ? lines.horizontal : lines.vertical;
@@ -499,7 +517,7 @@ RadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, doubl
     }
   }
   const Family fams[2] = {{true, &lines.horizontal}, {false, &lines.vertical}};
-  RadialFit fit;
+  VoRadialFit fit;
   fit.model.center = center;
   std::vector<IdealLine> ideal[2] = {initial_ideal_lines(fams[0], center, options.perspective),
                                      initial_ideal_lines(fams[1], center, options.perspective)};
@@ -527,7 +545,8 @@ RadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, doubl
   if (static_cast<int>(rd.size()) > nf) {
     fit.model.forward = polyfit(rd, ratio, {}, nf - 1);
     for (std::size_t i = 0; i < rd.size(); ++i) {
-      fit.forward_max_error = std::max(fit.forward_max_error, std::abs(rd[i] * polyval(fit.model.forward, rd[i]) - ru[i]));
+      fit.forward_max_error = std::max(fit.forward_max_error,
+                                       std::abs(rd[i] * polyval(fit.model.forward, rd[i]) - ru[i]));
     }
   }
   return fit;
@@ -585,7 +604,8 @@ Residuals straightness_residuals(const GroupedLines& lines, const cv::Point2d& c
 }
 
 std::vector<std::vector<double>> corrected_line_residuals(const std::vector<GridLine>& lines,
-                                                          bool horizontal, const RadialModel& model) {
+                                                          bool horizontal,
+                                                          const VoRadialModel& model) {
   std::vector<std::vector<double>> out;
   out.reserve(lines.size());
   for (const auto& line : lines) {
@@ -620,7 +640,7 @@ std::vector<std::vector<double>> corrected_line_residuals(const std::vector<Grid
   return out;
 }
 
-GroupedLines undistort_lines(const GroupedLines& lines, const RadialModel& model) {
+GroupedLines undistort_lines(const GroupedLines& lines, const VoRadialModel& model) {
   GroupedLines out = lines;
   for (auto* fam : {&out.horizontal, &out.vertical}) {
     for (auto& line : *fam) {
@@ -637,13 +657,13 @@ GroupedLines undistort_lines(const GroupedLines& lines, const RadialModel& model
 }
 
 cv::Point2d find_center_fine(const GroupedLines& lines, const cv::Point2d& start, double max_radius,
-                             const RadialFitOptions& fit_options, const FineCenterOptions& options) {
+                             const VoFitOptions& fit_options, const FineCenterOptions& options) {
   // One refinement is enough to rank candidates (the final fit uses fit_options as given).
-  RadialFitOptions quick = fit_options;
+  VoFitOptions quick = fit_options;
   quick.refine_iterations = std::min(quick.refine_iterations, 1);
   auto metric = [&](const cv::Point2d& c) {
     try {
-      const RadialFit fit = fit_radial(lines, c, max_radius, quick);
+      const VoRadialFit fit = fit_radial(lines, c, max_radius, quick);
       const Residuals r = straightness_residuals(undistort_lines(lines, fit.model), c);
       const double n = r.horizontal.all.count + r.vertical.all.count;
       if (n <= 0) return std::numeric_limits<double>::infinity();
@@ -661,9 +681,11 @@ cv::Point2d find_center_fine(const GroupedLines& lines, const cv::Point2d& start
     cv::Point2d cand_best = best;
     double f_cand = f_best;
     // Compass search: the four axis neighbours at the current step.
-    for (const cv::Point2d d : {cv::Point2d(1, 0), cv::Point2d(-1, 0), cv::Point2d(0, 1), cv::Point2d(0, -1)}) {
+    for (const cv::Point2d d :
+         {cv::Point2d(1, 0), cv::Point2d(-1, 0), cv::Point2d(0, 1), cv::Point2d(0, -1)}) {
       const cv::Point2d c = best + d * step;
-      if (std::abs(c.x - start.x) > options.radius || std::abs(c.y - start.y) > options.radius) continue;
+      if (std::abs(c.x - start.x) > options.radius || std::abs(c.y - start.y) > options.radius)
+        continue;
       const double f = metric(c);
       if (f < f_cand) {
         f_cand = f;

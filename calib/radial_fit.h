@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
-// Radial model fitting (Vo et al. 2015): centre of distortion, backward/forward polynomial, residuals.
+// Radial model fitting (Vo et al. 2015): centre of distortion, backward/forward polynomial,
+// residuals.
 #pragma once
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
-#include "line_grouping.h"
+#include "calib/line_grouping.h"
 
 namespace ldc {
 
 /// discorpy's polynomial radial model, plain data. Radii are px from the centre of distortion.
 /// backward: r_d / r_u = sum_i backward[i] r_u^i (undistorted -> distorted, what a remap needs).
 /// forward:  r_u / r_d = sum_i forward[i] r_d^i (distorted -> undistorted, fitted to the backward).
-struct RadialModel {
+struct VoRadialModel {
   cv::Point2d center;
   std::vector<double> backward;
   std::vector<double> forward;
@@ -28,7 +28,8 @@ double distort_radius_slope(const std::vector<double>& backward, double r_u);
 /// does not converge (the model folds before r_d).
 bool undistort_radius(const std::vector<double>& backward, double r_d, double* r_u);
 /// Undistorted position of a distorted point (absolute px); false where undistort_radius fails.
-bool undistort_point(const RadialModel& model, const cv::Point2d& distorted, cv::Point2d* undistorted);
+bool undistort_point(const VoRadialModel& model, const cv::Point2d& distorted,
+                     cv::Point2d* undistorted);
 
 /// Parabolas of the lines of one family about `origin` (see Parabola).
 std::vector<Parabola> fit_parabolas(const std::vector<GridLine>& lines, bool horizontal,
@@ -49,7 +50,7 @@ cv::Point2d find_center_coarse(const GroupedLines& lines);
 cv::Point2d find_center_coarse_midpoint(const GroupedLines& lines);
 
 /// Options of fit_radial.
-struct RadialFitOptions {
+struct VoFitOptions {
   int num_coef = 5;          ///< backward coefficients k0..k(num_coef-1)
   int num_forward_coef = 0;  ///< forward coefficients; 0 = num_coef
   /// Model the undistorted lines as the image of a tilted grid (a pencil of lines per family,
@@ -69,8 +70,8 @@ struct IdealLine {
 };
 
 /// Result of fit_radial.
-struct RadialFit {
-  RadialModel model;
+struct VoRadialFit {
+  VoRadialModel model;
   std::vector<IdealLine> horizontal, vertical;  ///< the ideal lines of the last iteration
   int equations = 0;                            ///< least-squares rows of the last fit
   double forward_max_error = 0;  ///< px, forward polynomial vs exact inverse over the image
@@ -85,21 +86,21 @@ struct RadialFit {
 /// backward[0] = 1 (the corrected image keeps the scale of the distorted one at the centre).
 /// `max_radius` (distorted px, > 0) is the radius the forward fit must cover (the image corner).
 /// Throws ldc::Error(kModel) for too few lines or equations.
-RadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, double max_radius,
-                     const RadialFitOptions& options = {});
+VoRadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, double max_radius,
+                       const VoFitOptions& options = {});
 
 /// Options of find_center_fine.
 struct FineCenterOptions {
-  double radius = 40.0;   ///< search window half-size around the coarse centre, px
-  double step = 8.0;      ///< initial pattern-search step, px
-  double min_step = 0.25; ///< stop when the step falls below this, px
+  double radius = 40.0;    ///< search window half-size around the coarse centre, px
+  double step = 8.0;       ///< initial pattern-search step, px
+  double min_step = 0.25;  ///< stop when the step falls below this, px
 };
 
 /// Fine centre: compass search around `start` (step halving from options.step to
 /// options.min_step, within options.radius) minimizing the RMS straightness residual of the
 /// corrected dots, with a fit_radial (one refinement) at every candidate. Returns the best centre.
-cv::Point2d find_center_fine(const GroupedLines& lines, const cv::Point2d& start,
-                             double max_radius, const RadialFitOptions& fit_options,
+cv::Point2d find_center_fine(const GroupedLines& lines, const cv::Point2d& start, double max_radius,
+                             const VoFitOptions& fit_options,
                              const FineCenterOptions& options = {});
 
 /// Summary statistics of residuals, px.
@@ -139,17 +140,18 @@ Residuals straightness_residuals(const GroupedLines& lines, const cv::Point2d& c
 /// Per-point straightness residual of each line after correction by `model`, in the layout of the
 /// lines' points (NaN where a point cannot be corrected; all NaN for lines of < 2 points).
 std::vector<std::vector<double>> corrected_line_residuals(const std::vector<GridLine>& lines,
-                                                          bool horizontal, const RadialModel& model);
+                                                          bool horizontal,
+                                                          const VoRadialModel& model);
 
 /// The lines with every point corrected by the model (points that cannot be undistorted are
 /// dropped).
-GroupedLines undistort_lines(const GroupedLines& lines, const RadialModel& model);
+GroupedLines undistort_lines(const GroupedLines& lines, const VoRadialModel& model);
 
 /// Result of check_radial_monotonic.
 struct RadialMonotonic {
   bool ok = true;
-  double max_radius = 0;          ///< distorted radius that had to be covered, px
-  double largest_valid_radius = 0;///< distorted radius where the backward model stops increasing
+  double max_radius = 0;            ///< distorted radius that had to be covered, px
+  double largest_valid_radius = 0;  ///< distorted radius where the backward model stops increasing
 };
 
 /// Checks that r_d(r_u) of the backward model increases until it reaches max_radius (distorted).

@@ -1,16 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // Residual-vs-radius figure (PNG) of a line-straightness calibration, drawn with OpenCV.
-#include "residual_plot.h"
+#include "calib/residual_plot.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "error.h"
-#include "file_util.h"
+#include "host/util/error.h"
+#include "host/util/file_util.h"
 
 namespace ldc {
 namespace {
@@ -35,45 +34,57 @@ std::string fmt(double v, int decimals) {
   return buf;
 }
 
-int decimals_for(double step) { return step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step))); }
+int decimals_for(double step) {
+  return step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
+}
 
-void draw_panel(cv::Mat& img, const cv::Rect& area, const FamilyResiduals& fam, const std::string& name,
-                double ymax, double xmax) {
+void draw_panel(cv::Mat& img, const cv::Rect& area, const FamilyResiduals& fam,
+                const std::string& name, double ymax, double xmax) {
   const int left = 80, right = 20, top = 34, bottom = 46;
-  const cv::Rect plot(area.x + left, area.y + top, area.width - left - right, area.height - top - bottom);
+  const cv::Rect plot(area.x + left, area.y + top, area.width - left - right,
+                      area.height - top - bottom);
   const double xstep = nice_step(xmax, 8), ystep = nice_step(ymax, 5);
   auto px = [&](double r) { return plot.x + static_cast<int>(std::lround(r / xmax * plot.width)); };
-  auto py = [&](double v) { return plot.y + plot.height - static_cast<int>(std::lround(v / ymax * plot.height)); };
+  auto py = [&](double v) {
+    return plot.y + plot.height - static_cast<int>(std::lround(v / ymax * plot.height));
+  };
   for (double x = 0; x <= xmax + 1e-9; x += xstep) {
     cv::line(img, {px(x), plot.y}, {px(x), plot.y + plot.height}, kGrid, 1);
     const std::string t = fmt(x, decimals_for(xstep));
     int base = 0;
     const cv::Size ts = cv::getTextSize(t, kFont, 0.45, 1, &base);
-    cv::putText(img, t, {px(x) - ts.width / 2, plot.y + plot.height + 18}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
+    cv::putText(img, t, {px(x) - ts.width / 2, plot.y + plot.height + 18}, kFont, 0.45, kBlack, 1,
+                cv::LINE_AA);
   }
   for (double y = 0; y <= ymax + 1e-12; y += ystep) {
     cv::line(img, {plot.x, py(y)}, {plot.x + plot.width, py(y)}, kGrid, 1);
     const std::string t = fmt(y, decimals_for(ystep));
     int base = 0;
     const cv::Size ts = cv::getTextSize(t, kFont, 0.45, 1, &base);
-    cv::putText(img, t, {plot.x - ts.width - 6, py(y) + ts.height / 2}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
+    cv::putText(img, t, {plot.x - ts.width - 6, py(y) + ts.height / 2}, kFont, 0.45, kBlack, 1,
+                cv::LINE_AA);
   }
   for (const auto& p : fam.points) {
     const double v = std::min(p.residual, ymax);
     cv::circle(img, {px(std::min(p.radius, xmax)), py(v)}, 1, kDot, cv::FILLED, cv::LINE_8);
   }
   if (fam.all.count > 0) {
-    cv::line(img, {plot.x, py(std::min(fam.all.max, ymax))}, {plot.x + plot.width, py(std::min(fam.all.max, ymax))}, kMax, 1, cv::LINE_AA);
-    cv::line(img, {plot.x, py(fam.all.mean)}, {plot.x + plot.width, py(fam.all.mean)}, kMean, 1, cv::LINE_AA);
+    cv::line(img, {plot.x, py(std::min(fam.all.max, ymax))},
+             {plot.x + plot.width, py(std::min(fam.all.max, ymax))}, kMax, 1, cv::LINE_AA);
+    cv::line(img, {plot.x, py(fam.all.mean)}, {plot.x + plot.width, py(fam.all.mean)}, kMean, 1,
+             cv::LINE_AA);
   }
   cv::rectangle(img, plot, kBlack, 1);
   const std::string caption = name + " lines: " + std::to_string(fam.lines.size()) + " lines, " +
-                              std::to_string(fam.all.count) + " dots; residual max " + fmt(fam.all.max, 3) +
-                              " (red), mean " + fmt(fam.all.mean, 3) + " (green), rms " + fmt(fam.all.rms, 3) + " px";
+                              std::to_string(fam.all.count) + " dots; residual max " +
+                              fmt(fam.all.max, 3) + " (red), mean " + fmt(fam.all.mean, 3) +
+                              " (green), rms " + fmt(fam.all.rms, 3) + " px";
   cv::putText(img, caption, {plot.x, area.y + 22}, kFont, 0.5, kBlack, 1, cv::LINE_AA);
-  cv::putText(img, "radius from the centre of distortion (px)", {plot.x + plot.width / 2 - 170, area.y + area.height - 8},
-              kFont, 0.45, kBlack, 1, cv::LINE_AA);
-  cv::putText(img, "px", {area.x + 8, plot.y + plot.height / 2}, kFont, 0.45, kBlack, 1, cv::LINE_AA);
+  cv::putText(img, "radius from the centre of distortion (px)",
+              {plot.x + plot.width / 2 - 170, area.y + area.height - 8}, kFont, 0.45, kBlack, 1,
+              cv::LINE_AA);
+  cv::putText(img, "px", {area.x + 8, plot.y + plot.height / 2}, kFont, 0.45, kBlack, 1,
+              cv::LINE_AA);
 }
 
 }  // namespace
@@ -100,8 +111,8 @@ cv::Mat render_residual_plot(const Residuals& residuals, const std::string& titl
   return img;
 }
 
-void write_residual_plot(const Residuals& residuals, const std::string& title, const std::string& path,
-                         const ResidualPlotOptions& options) {
+void write_residual_plot(const Residuals& residuals, const std::string& title,
+                         const std::string& path, const ResidualPlotOptions& options) {
   const cv::Mat img = render_residual_plot(residuals, title, options);
   atomic_write(path, [&](const std::string& tmp) {
     bool ok = false;
@@ -110,7 +121,9 @@ void write_residual_plot(const Residuals& residuals, const std::string& title, c
     } catch (const cv::Exception& e) {
       throw Error(path + ": cannot write the residual plot (" + e.what() + ")", Error::kOutput);
     }
-    if (!ok) throw Error(path + ": cannot write the residual plot (unsupported extension?)", Error::kOutput);
+    if (!ok)
+      throw Error(path + ": cannot write the residual plot (unsupported extension?)",
+                  Error::kOutput);
   });
 }
 

@@ -1,17 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // Synthetic calibration targets seen through a lens: analytic, anti-aliased, with ground truth.
-#include "target_renderer.h"
+#include "calib/target_renderer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 
-#include <opencv2/calib3d.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include "error.h"
+#include "host/util/error.h"
 
 namespace ldc {
 namespace {
@@ -62,7 +61,8 @@ class PlaneMapper {
     const double w = hinv_(2, 0) * u + hinv_(2, 1) * v + hinv_(2, 2);
     const double ax = qx / w, ay = qy / w;
     const cv::Matx22d dq((hinv_(0, 0) - ax * hinv_(2, 0)) / w, (hinv_(0, 1) - ax * hinv_(2, 1)) / w,
-                         (hinv_(1, 0) - ay * hinv_(2, 0)) / w, (hinv_(1, 1) - ay * hinv_(2, 1)) / w);
+                         (hinv_(1, 0) - ay * hinv_(2, 0)) / w,
+                         (hinv_(1, 1) - ay * hinv_(2, 1)) / w);
     const cv::Matx22d rot(cos_, sin_, -sin_, cos_);
     return rot * dq;
   }
@@ -128,11 +128,9 @@ void check_spec(const TargetSpec& spec) {
     throw Error("render-target: cols and rows must be >= 1 (got " + std::to_string(spec.cols) +
                     "x" + std::to_string(spec.rows) + ")",
                 Error::kUsage);
-  if (!(spec.pitch_px > 0))
-    throw Error("render-target: pitch must be > 0", Error::kUsage);
+  if (!(spec.pitch_px > 0)) throw Error("render-target: pitch must be > 0", Error::kUsage);
   if (spec.kind != TargetSpec::kChessboard && !(spec.feature_px > 0))
-    throw Error("render-target: feature size (dot radius / line width) must be > 0",
-                Error::kUsage);
+    throw Error("render-target: feature size (dot radius / line width) must be > 0", Error::kUsage);
 }
 
 }  // namespace

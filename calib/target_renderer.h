@@ -3,12 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
-#include "lens_model.h"
+#include "host/lens/lens_model.h"
 
 namespace ldc {
 
@@ -38,12 +37,12 @@ struct TargetSpec {
   enum Kind { kDots, kChessboard, kLines };
   Kind kind = kChessboard;
   int cols = 9, rows = 6;
-  double pitch_px = 40;         ///< feature spacing (square side for chessboard), target px
-  double feature_px = 10;       ///< dot radius or line width, target px (unused for chessboard)
-  double origin_x = 0;          ///< plane position of the target centre (see step 2)
+  double pitch_px = 40;    ///< feature spacing (square side for chessboard), target px
+  double feature_px = 10;  ///< dot radius or line width, target px (unused for chessboard)
+  double origin_x = 0;     ///< plane position of the target centre (see step 2)
   double origin_y = 0;
-  double angle_rad = 0;         ///< in-plane rotation (see step 2)
-  bool bright_features = false; ///< features bright on a dark background (default: dark on white)
+  double angle_rad = 0;          ///< in-plane rotation (see step 2)
+  bool bright_features = false;  ///< features bright on a dark background (default: dark on white)
   std::optional<cv::Matx33d> homography;  ///< plane -> undistorted pixel (step 3)
 };
 
@@ -51,11 +50,11 @@ struct TargetSpec {
 /// additionally box-filtered analytically across the nearest edge, so edges are unbiased.
 struct RenderOptions {
   int supersample = 4;
-  double blur_sigma = 0;        ///< Gaussian blur in distorted px (0 = none), applied after sampling
-  double noise_sigma = 0;       ///< additive Gaussian noise, grey levels (0..255 scale)
-  std::uint64_t seed = 1;       ///< noise seed; 0 = draw one from std::random_device
-  double dark_level = 20;       ///< grey level of dark regions
-  double bright_level = 235;    ///< grey level of bright regions
+  double blur_sigma = 0;      ///< Gaussian blur in distorted px (0 = none), applied after sampling
+  double noise_sigma = 0;     ///< additive Gaussian noise, grey levels (0..255 scale)
+  std::uint64_t seed = 1;     ///< noise seed; 0 = draw one from std::random_device
+  double dark_level = 20;     ///< grey level of dark regions
+  double bright_level = 235;  ///< grey level of bright regions
 };
 
 /// Renders `spec` as seen through `lens` into a width x height 8-bit single-channel image:

@@ -38,10 +38,10 @@ struct Bilinear {
 
   using Sample = typename Px::Sample;
   using Word = typename Px::Word;
-  using Frac = ap_uint<kF>;                 ///< UQ0.F coordinate fraction
-  using Weight = ap_uint<kB + 1>;           ///< UQ1.B, [0, 1]: fraction rounded half up to B bits
-  using HSum = ap_uint<kP + kB>;            ///< UQ{P}.{B}: horizontal pass, exact (<= pmax * 2^B)
-  using VSum = ap_uint<kP + 2 * kB>;        ///< UQ{P}.{2B}: vertical pass, exact
+  using Frac = ap_uint<kF>;           ///< UQ0.F coordinate fraction
+  using Weight = ap_uint<kB + 1>;     ///< UQ1.B, [0, 1]: fraction rounded half up to B bits
+  using HSum = ap_uint<kP + kB>;      ///< UQ{P}.{B}: horizontal pass, exact (<= pmax * 2^B)
+  using VSum = ap_uint<kP + 2 * kB>;  ///< UQ{P}.{2B}: vertical pass, exact
   static_assert(kP + 2 * kB + 2 <= 64, "accumulators must fit the 64-bit emulation");
 
   static Weight weight(Frac f) { return detail::FracToWeight<kF, kB>::apply(f); }

@@ -9,16 +9,19 @@ namespace ldc {
 namespace hw {
 
 /// ceil(log2(v)) for v >= 1, usable in constant expressions (C++14).
-constexpr int clog2(long long v) { return v <= 1 ? 0 : 1 + clog2((v + 1) / 2); }
+constexpr int clog2(long long v) {
+  return v <= 1 ? 0 : 1 + clog2((v + 1) / 2);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Frame and buffer maxima (compile-time capacity; runtime registers may only be smaller).
 // ---------------------------------------------------------------------------------------------
-constexpr int kMaxWidth = 2048;      ///< widest input or output line, pixels
-constexpr int kMaxHeight = 2048;     ///< tallest input or output frame, lines
-constexpr int kMaxLineRows = 256;    ///< line-buffer capacity N_max, source rows
-constexpr int kDimBits = clog2(kMaxWidth > kMaxHeight ? kMaxWidth : kMaxHeight) + 1;  ///< size registers
-constexpr int kRowsBits = clog2(kMaxLineRows) + 1;  ///< line-rows / latency registers
+constexpr int kMaxWidth = 2048;    ///< widest input or output line, pixels
+constexpr int kMaxHeight = 2048;   ///< tallest input or output frame, lines
+constexpr int kMaxLineRows = 256;  ///< line-buffer capacity N_max, source rows
+constexpr int kDimBits =
+    clog2(kMaxWidth > kMaxHeight ? kMaxWidth : kMaxHeight) + 1;  ///< size registers
+constexpr int kRowsBits = clog2(kMaxLineRows) + 1;               ///< line-rows / latency registers
 
 static_assert(kMaxLineRows >= 2, "the 2x2 window needs at least two buffered rows");
 static_assert(kMaxWidth >= 2 && kMaxHeight >= 2, "frames are at least 2x2");
@@ -61,8 +64,8 @@ struct LutFormat {
   static constexpr int kFracBits = Precision::kCoordFracBits;
   static constexpr int kWeightBits = Precision::kWeightBits;
   static constexpr int kIntBits = kLutCoordIntBits;
-  static constexpr int kCoordBits = kIntBits + kFracBits;  ///< one coordinate, bits
-  static constexpr int kWordBits = 2 * kCoordBits;         ///< one LUT entry, bits
+  static constexpr int kCoordBits = kIntBits + kFracBits;               ///< one coordinate, bits
+  static constexpr int kWordBits = 2 * kCoordBits;                      ///< one LUT entry, bits
   static constexpr long long kOutsideRaw = -(1LL << (kCoordBits - 1));  ///< "far outside" code
   static_assert(kWeightBits >= 1 && kWeightBits <= kFracBits,
                 "weights are the coordinate fraction rounded to B <= F bits");
@@ -103,7 +106,9 @@ struct PrecisionCustom {
 };
 
 /// ceil(a / b) for a >= 0, b > 0.
-constexpr int ceil_div(long long a, long long b) { return static_cast<int>((a + b - 1) / b); }
+constexpr int ceil_div(long long a, long long b) {
+  return static_cast<int>((a + b - 1) / b);
+}
 
 /// Estimated DSP48E2 primitives (27 x 18 signed multiplier) of a signed a x b product: both
 /// orientations of splitting the operands into 27- and 18-bit pieces, the cheaper one.
@@ -120,7 +125,9 @@ namespace detail {
 constexpr int bram18_one(long long depth, int width, long long d, int w) {
   return ceil_div(depth, d) * ceil_div(width, w);
 }
-constexpr int min_int(int a, int b) { return a < b ? a : b; }
+constexpr int min_int(int a, int b) {
+  return a < b ? a : b;
+}
 }  // namespace detail
 constexpr int bram18_blocks(long long depth, int width) {
   return depth <= 0 || width <= 0
@@ -162,25 +169,25 @@ constexpr int kGenWideIntBits = kLutCoordIntBits + 2;
 struct RadialCommonFormat {
   static constexpr int kCentreIntBits = kDimBits + 1;  ///< cu, cv: Q13.8 output pixels
   static constexpr int kCentreFracBits = 8;
-  static constexpr int kDeltaIntBits = kDimBits + 2;   ///< du, dv: Q14.8
-  static constexpr int kGainBits = 18;                 ///< gx, gy: UQ1.17 mantissa
-  static constexpr int kShiftBits = 4;                 ///< sh_x, sh_y: 0..15
+  static constexpr int kDeltaIntBits = kDimBits + 2;  ///< du, dv: Q14.8
+  static constexpr int kGainBits = 18;                ///< gx, gy: UQ1.17 mantissa
+  static constexpr int kShiftBits = 4;                ///< sh_x, sh_y: 0..15
   static constexpr int kMaxShift = (1 << kShiftBits) - 1;
-  static constexpr int kNormIntBits = 2;               ///< X, Y: Q2.23, |X| < 2
+  static constexpr int kNormIntBits = 2;  ///< X, Y: Q2.23, |X| < 2
   static constexpr int kNormFracBits = 23;
-  static constexpr int kSIntBits = 3;                  ///< s, s_limit: UQ3.24, s < 8
+  static constexpr int kSIntBits = 3;  ///< s, s_limit: UQ3.24, s < 8
   static constexpr int kSFracBits = 24;
-  static constexpr int kTangIntBits = 1;               ///< q1, q2: Q1.23 (normalized p1, p2)
+  static constexpr int kTangIntBits = 1;  ///< q1, q2: Q1.23 (normalized p1, p2)
   static constexpr int kTangFracBits = 23;
-  static constexpr int kBasisIntBits = 4;              ///< 2XY, s + 2X^2: Q4.23
+  static constexpr int kBasisIntBits = 4;  ///< 2XY, s + 2X^2: Q4.23
   static constexpr int kBasisFracBits = 23;
-  static constexpr int kDispIntBits = 3;               ///< dx, dy: Q3.23 normalized displacement
+  static constexpr int kDispIntBits = 3;  ///< dx, dy: Q3.23 normalized displacement
   static constexpr int kDispFracBits = 23;
-  static constexpr int kScaleIntBits = kDimBits + 1;   ///< Fx, Fy: UQ13.11 source px per unit
+  static constexpr int kScaleIntBits = kDimBits + 1;  ///< Fx, Fy: UQ13.11 source px per unit
   static constexpr int kScaleFracBits = 11;
   static constexpr int kOffsetIntBits = kDimBits + 2;  ///< ox, oy: Q14.10 source pixels
   static constexpr int kOffsetFracBits = 10;
-  static constexpr int kRegisterBits = 32;             ///< every field sits in one AXI4-Lite word
+  static constexpr int kRegisterBits = 32;  ///< every field sits in one AXI4-Lite word
   static_assert(kCentreIntBits + kCentreFracBits <= kRegisterBits, "centre register");
   static_assert(kSIntBits + kSFracBits <= kRegisterBits, "s_limit register");
   static_assert(kScaleIntBits + kScaleFracBits <= kRegisterBits, "scale register");

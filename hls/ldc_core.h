@@ -51,12 +51,12 @@ class LutCore {
   /// Frame-loop state: the raster counters, the frame's registers and the status accumulators.
   struct FrameState {
     int in_w, in_h, out_w, out_h, rows, lat, half_rows;
-    int period_rows;          ///< T = max(H_in, L + H_out)
-    int period_cols;          ///< max(W_in, W_out)
-    int t;                    ///< row period
-    int c;                    ///< clock within the row period
-    Slot wslot;               ///< (t >> 1) mod half_rows: slot of the row being written
-    bool line_short;          ///< TLAST came early on this input line: pad with border
+    int period_rows;  ///< T = max(H_in, L + H_out)
+    int period_cols;  ///< max(W_in, W_out)
+    int t;            ///< row period
+    int c;            ///< clock within the row period
+    Slot wslot;       ///< (t >> 1) mod half_rows: slot of the row being written
+    bool line_short;  ///< TLAST came early on this input line: pad with border
     Word border;
     ap_uint<32> flags;
     Counter violations, outside, partial, stream_errors, in_count, out_count, cycles;
@@ -104,8 +104,8 @@ class LutCore {
     st.period_rows = st.in_h > st.lat + st.out_h ? st.in_h : st.lat + st.out_h;
     st.period_cols = st.in_w > st.out_w ? st.in_w : st.out_w;
     if (st.in_w < 2 || st.in_w > kMaxW || st.in_h < 2 || st.in_h > kMaxH || st.out_w < 1 ||
-        st.out_w > kMaxW || st.out_h < 1 || st.out_h > kMaxH || st.rows < 2 ||
-        st.rows > kMaxRows || st.lat > kMaxH) {
+        st.out_w > kMaxW || st.out_h < 1 || st.out_h > kMaxH || st.rows < 2 || st.rows > kMaxRows ||
+        st.lat > kMaxH) {
       st.flags = hw::kStatusConfigError;
       st.period_rows = 0;
       return false;
@@ -252,9 +252,10 @@ class LutCore {
         if (inside) ++n_inside;
         if (inside && !row_ready) any_late = true;
         const bool fetch = inside && row_ready;
-        bank_val[rp][cp] = fetch ? buffer_.read(static_cast<unsigned>(rp), static_cast<unsigned>(cp),
-                                                Slot(slot), HalfCol(col >> 1))
-                                 : border;
+        bank_val[rp][cp] = fetch
+                               ? buffer_.read(static_cast<unsigned>(rp), static_cast<unsigned>(cp),
+                                              Slot(slot), HalfCol(col >> 1))
+                               : border;
       }
     }
     if (any_late) {

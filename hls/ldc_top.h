@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The synthesized top: one concrete binding of the LUT core (the only place with INTERFACE pragmas).
+// The synthesized top: one concrete binding of the LUT core (the only place with INTERFACE
+// pragmas).
 #pragma once
 
 #include "hls_stream.h"

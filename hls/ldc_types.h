@@ -20,8 +20,8 @@ struct PixelFormat {
   static constexpr int kTdataBits = kChannels * kPadBits;
   static constexpr int kWordBits = kChannels * kBits;
   static constexpr unsigned kMaxSample = (1u << kBits) - 1u;
-  using Sample = ap_uint<kBits>;     ///< UQ{kBits}.0
-  using Word = ap_uint<kWordBits>;   ///< all channels of one pixel, line-buffer storage
+  using Sample = ap_uint<kBits>;    ///< UQ{kBits}.0
+  using Word = ap_uint<kWordBits>;  ///< all channels of one pixel, line-buffer storage
   using Tdata = ap_uint<kTdataBits>;
   static_assert(kChannels >= 1 && kChannels <= 4, "1..4 channels");
   static_assert(kBits >= 1 && kBits <= 16, "1..16 bits per sample");
@@ -40,13 +40,13 @@ using VideoBeat = ap_axiu<Px::kTdataBits, 1, 1, 1>;
 /// the core raises kStatusConfigError and does not start.
 template <class Px>
 struct CoreConfig {
-  ap_uint<hw::kDimBits> in_width;     ///< source line length, pixels
-  ap_uint<hw::kDimBits> in_height;    ///< source lines per frame
-  ap_uint<hw::kDimBits> out_width;    ///< corrected line length, pixels
-  ap_uint<hw::kDimBits> out_height;   ///< corrected lines per frame
-  ap_uint<hw::kRowsBits> line_rows;   ///< N: buffered source rows (from the host's plan)
-  ap_uint<hw::kDimBits> latency_rows; ///< L: output row y is produced while input row y+L arrives
-  typename Px::Word border;           ///< value of every tap outside the source
+  ap_uint<hw::kDimBits> in_width;      ///< source line length, pixels
+  ap_uint<hw::kDimBits> in_height;     ///< source lines per frame
+  ap_uint<hw::kDimBits> out_width;     ///< corrected line length, pixels
+  ap_uint<hw::kDimBits> out_height;    ///< corrected lines per frame
+  ap_uint<hw::kRowsBits> line_rows;    ///< N: buffered source rows (from the host's plan)
+  ap_uint<hw::kDimBits> latency_rows;  ///< L: output row y is produced while input row y+L arrives
+  typename Px::Word border;            ///< value of every tap outside the source
 };
 
 /// Status outputs, valid after the frame; flags are hw::StatusBit, counters saturate.

@@ -1,18 +1,54 @@
 # SPDX-License-Identifier: Apache-2.0
-# Host library (lens models, exact maps, quantization, planning, files) and the ldc CLI.
-file(GLOB LDC_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(ldc_host STATIC ${LDC_HOST_SOURCES})
-add_library(ldc::host ALIAS ldc_host)
-target_include_directories(ldc_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ldc_host
-  PUBLIC ldc::hls ${OpenCV_LIBS} Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE ldc::project)
-target_link_libraries(ldc_host PUBLIC ldc::project)
-target_precompile_headers(ldc_host PRIVATE
-  <nlohmann/json.hpp> <opencv2/core.hpp> <opencv2/imgproc.hpp> <string> <vector>)
+# Host libraries, one static library per layer (docs/architecture.md). Each lists its sources and
+# links only the layers below it, so an upward call is a link error; cmake/check_layers.cmake
+# checks the includes.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in
+               ${PROJECT_BINARY_DIR}/generated/host/util/version.h @ONLY)
 
-file(GLOB LDC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(ldc ${LDC_CLI_SOURCES})
-target_link_libraries(ldc PRIVATE ldc_host ldc_calib ldc_rtl CLI11::CLI11 ldc::project)
-target_precompile_headers(ldc PRIVATE
-  <CLI/CLI.hpp> <nlohmann/json.hpp> <opencv2/core.hpp> <string> <vector>)
+# ldc_library(NAME SOURCES ... DEPS ...): a layer library; includes are repository-rooted
+# ("host/lens/lens_model.h", "hls/ldc_config.h").
+function(ldc_library name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${L_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+  target_link_libraries(${name} PUBLIC ${L_DEPS} ldc::project)
+endfunction()
+
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+ldc_library(ldc_util
+  SOURCES util/file_util.cpp util/image_io.cpp util/sha256.cpp
+  DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json OpenSSL::Crypto)
+ldc_library(ldc_lens
+  SOURCES lens/backward_map.cpp lens/error_stats.cpp lens/external_map.cpp lens/lens_io.cpp
+          lens/lens_model.cpp
+  DEPS ldc_util Eigen3::Eigen)
+ldc_library(ldc_analysis
+  SOURCES analysis/reference.cpp
+  DEPS ldc_lens)
+ldc_library(ldc_hw
+  SOURCES hw/coord_modes.cpp hw/coord_modes_mesh.cpp hw/coord_modes_poly.cpp
+          hw/coord_modes_radial.cpp hw/line_plan.cpp hw/lut.cpp hw/regmap.cpp
+  DEPS ldc_lens ldc::hls)
+ldc_library(ldc_fit
+  SOURCES fit/fit_common.cpp fit/fit_mesh.cpp fit/fit_poly.cpp fit/fit_radial.cpp
+  DEPS ldc_hw)
+ldc_library(ldc_sim
+  SOURCES sim/hls_model.cpp sim/precision_core.cpp
+  DEPS ldc_hw)
+ldc_library(ldc_artifacts
+  SOURCES artifacts/core_file.cpp artifacts/rom_files.cpp
+  DEPS ldc_fit ldc_sim)
+ldc_library(ldc_flows
+  SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/vectors.cpp
+  DEPS ldc_artifacts ldc_analysis)
+
+# Everything the host offers, for the layers above (calib, rtl_model, the CLI).
+add_library(ldc_host INTERFACE)
+add_library(ldc::host ALIAS ldc_host)
+target_link_libraries(ldc_host INTERFACE ldc_flows)
+
+foreach(lib ldc_lens ldc_hw ldc_flows)
+  target_precompile_headers(${lib} PRIVATE
+    <nlohmann/json.hpp> <opencv2/core.hpp> <opencv2/imgproc.hpp> <string> <vector>)
+endforeach()

@@ -1,7 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# Cycle-level model of the core (Verilator-shaped API).
-file(GLOB LDC_RTL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(ldc_rtl STATIC ${LDC_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/../cmake/empty.cpp)
+# Cycle-level model of the core (Verilator-shaped API), on top of the host layers.
+add_library(ldc_rtl STATIC rtl_config.cpp rtl_runner.cpp rtl_timing.cpp rtl_vcd.cpp)
 add_library(ldc::rtl ALIAS ldc_rtl)
-target_include_directories(ldc_rtl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ldc_rtl PUBLIC ldc_host ldc::hls ldc::project)

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "ldc_config.h"
+#include "hls/ldc_config.h"
 
 namespace ldc {
 namespace rtl {
@@ -24,8 +24,8 @@ enum class CoordSource : std::uint8_t { kLutStream, kPoly, kRadial, kMesh };
 struct RtlParams {
   int max_line_rows = hw::kMaxLineRows;  ///< line-buffer capacity in source rows (RAM depth)
   int lut_fifo_depth = 16;               ///< LUT prefetch FIFO, words (>= 1)
-  int out_fifo_depth = 8;                ///< output skid FIFO, beats (>= kMinOutFifoDepth for II = 1)
-  int frame_fifo_depth = 2;              ///< frame descriptors in flight (input ahead of output)
+  int out_fifo_depth = 8;    ///< output skid FIFO, beats (>= kMinOutFifoDepth for II = 1)
+  int frame_fifo_depth = 2;  ///< frame descriptors in flight (input ahead of output)
   CoordSource coord_source = CoordSource::kLutStream;  ///< LUT stream or generator block
 };
 
@@ -59,8 +59,7 @@ constexpr std::uint32_t kHlsStatusBits = 0xFFu;
 /// All status bits the RTL can raise.
 constexpr std::uint32_t kAllStatusBits = 0xFFFu;
 /// Bits that describe the map rather than a fault (the same split as `ldc correct`).
-constexpr std::uint32_t kInformativeStatusBits =
-    hw::kStatusOutside | hw::kStatusPartialBorder;
+constexpr std::uint32_t kInformativeStatusBits = hw::kStatusOutside | hw::kStatusPartialBorder;
 
 /// "schedule_violation|lines_missing" etc. for every bit of kAllStatusBits; "none" for 0.
 std::string status_names(std::uint32_t flags);
@@ -71,8 +70,8 @@ std::string status_names(std::uint32_t flags);
 // which happens at the next accepted start of frame (never mid-frame) and then clears COMMIT.
 // Writes to read-only or unmapped addresses answer SLVERR and change nothing.
 // ---------------------------------------------------------------------------------------------
-constexpr std::uint32_t kRegControl = 0x000;  ///< rw: bit0 ENABLE, bit1 COMMIT, bit2 CLEAR (w1)
-constexpr std::uint32_t kRegStatus = 0x004;   ///< W1C: hw::StatusBit | RtlStatusBit, sticky
+constexpr std::uint32_t kRegControl = 0x000;      ///< rw: bit0 ENABLE, bit1 COMMIT, bit2 CLEAR (w1)
+constexpr std::uint32_t kRegStatus = 0x004;       ///< W1C: hw::StatusBit | RtlStatusBit, sticky
 constexpr std::uint32_t kRegMaxWidth = 0x008;     ///< ro: hw::kMaxWidth
 constexpr std::uint32_t kRegMaxHeight = 0x00C;    ///< ro: hw::kMaxHeight
 constexpr std::uint32_t kRegMaxLineRows = 0x010;  ///< ro: RtlParams::max_line_rows
@@ -90,19 +89,20 @@ constexpr std::uint32_t kRegBorder = 0x038;       ///< packed pixel word (all ch
 constexpr std::uint32_t kRegActiveBase = 0x040;
 constexpr int kConfigRegs = 7;
 /// Counters (ro), saturating at 2^32 - 1, cleared by CONTROL.CLEAR.
-constexpr std::uint32_t kRegScheduleViolations = 0x080;  ///< pixels given the border: row not buffered
+constexpr std::uint32_t kRegScheduleViolations =
+    0x080;  ///< pixels given the border: row not buffered
 constexpr std::uint32_t kRegOutsidePixels = 0x084;
 constexpr std::uint32_t kRegPartialPixels = 0x088;
-constexpr std::uint32_t kRegStreamErrors = 0x08C;        ///< protocol error events
-constexpr std::uint32_t kRegInPixels = 0x090;            ///< source pixels written from the stream
-constexpr std::uint32_t kRegOutPixels = 0x094;           ///< beats sent on m_axis_video
-constexpr std::uint32_t kRegCycles = 0x098;              ///< clocks since reset or CLEAR
-constexpr std::uint32_t kRegDroppedBeats = 0x09C;        ///< input beats discarded
-constexpr std::uint32_t kRegFramesIn = 0x0A0;            ///< frames started on the input
-constexpr std::uint32_t kRegFramesOut = 0x0A4;           ///< frames completed on the output
-constexpr std::uint32_t kRegReadsEarly = 0x0A8;          ///< taps on a row not yet written
-constexpr std::uint32_t kRegReadsLate = 0x0AC;           ///< taps on a row already overwritten
-constexpr std::uint32_t kRegInputStallCycles = 0x0B0;    ///< TVALID high, TREADY low on the input
+constexpr std::uint32_t kRegStreamErrors = 0x08C;      ///< protocol error events
+constexpr std::uint32_t kRegInPixels = 0x090;          ///< source pixels written from the stream
+constexpr std::uint32_t kRegOutPixels = 0x094;         ///< beats sent on m_axis_video
+constexpr std::uint32_t kRegCycles = 0x098;            ///< clocks since reset or CLEAR
+constexpr std::uint32_t kRegDroppedBeats = 0x09C;      ///< input beats discarded
+constexpr std::uint32_t kRegFramesIn = 0x0A0;          ///< frames started on the input
+constexpr std::uint32_t kRegFramesOut = 0x0A4;         ///< frames completed on the output
+constexpr std::uint32_t kRegReadsEarly = 0x0A8;        ///< taps on a row not yet written
+constexpr std::uint32_t kRegReadsLate = 0x0AC;         ///< taps on a row already overwritten
+constexpr std::uint32_t kRegInputStallCycles = 0x0B0;  ///< TVALID high, TREADY low on the input
 /// Evidence (ro): measured at run time, cleared by CONTROL.CLEAR.
 constexpr std::uint32_t kRegLatencyCycles = 0x0C0;  ///< last frame: SOF in to first beat out
 constexpr std::uint32_t kRegLinePeriod = 0x0C4;     ///< measured input line period, clocks
@@ -110,11 +110,11 @@ constexpr std::uint32_t kRegLineRowsHwm = 0x0C8;    ///< max rows from oldest re
 constexpr std::uint32_t kRegLutFifoHwm = 0x0CC;
 constexpr std::uint32_t kRegOutFifoHwm = 0x0D0;
 constexpr std::uint32_t kRegFrameFifoHwm = 0x0D4;
-constexpr std::uint32_t kRegMeshRowsHwm = 0x0D8;    ///< max mesh node rows buffered ahead (0..3)
-constexpr std::uint32_t kRegGenLatency = 0x0DC;     ///< generator pipeline depth, clocks (0: LUT)
-constexpr std::uint32_t kRegMeshUnderrun = 0x0B4;   ///< clocks the issue stage starved on mesh nodes
-constexpr std::uint32_t kRegMeshNodeWait = 0x0B8;   ///< clocks the mesh generator waited for nodes
-constexpr std::uint32_t kRegMeshNodes = 0x0BC;      ///< s_axis_mesh handshakes
+constexpr std::uint32_t kRegMeshRowsHwm = 0x0D8;   ///< max mesh node rows buffered ahead (0..3)
+constexpr std::uint32_t kRegGenLatency = 0x0DC;    ///< generator pipeline depth, clocks (0: LUT)
+constexpr std::uint32_t kRegMeshUnderrun = 0x0B4;  ///< clocks the issue stage starved on mesh nodes
+constexpr std::uint32_t kRegMeshNodeWait = 0x0B8;  ///< clocks the mesh generator waited for nodes
+constexpr std::uint32_t kRegMeshNodes = 0x0BC;     ///< s_axis_mesh handshakes
 /// Generator registers (shadow, rw): the fields of host/regmap.h after the seven core fields, in
 /// map order, one raw word each; the active copy of kRegGenBase + k is at kRegGenActiveBase + k.
 constexpr std::uint32_t kRegGenBase = 0x100;
@@ -127,8 +127,8 @@ constexpr std::uint32_t kControlEnable = 1u << 0;
 constexpr std::uint32_t kControlCommit = 1u << 1;
 constexpr std::uint32_t kControlClear = 1u << 2;
 
-constexpr std::uint8_t kRespOkay = 0;   ///< AXI OKAY
-constexpr std::uint8_t kRespSlvErr = 2; ///< AXI SLVERR
+constexpr std::uint8_t kRespOkay = 0;    ///< AXI OKAY
+constexpr std::uint8_t kRespSlvErr = 2;  ///< AXI SLVERR
 
 }  // namespace rtl
 }  // namespace ldc

@@ -28,15 +28,16 @@
 #include <memory>
 #include <vector>
 
-#include "coord_modes.h"
-#include "coord_modes_impl.h"
-#include "ldc_config.h"
-#include "ldc_mesh_gen.h"
-#include "ldc_poly_gen.h"
-#include "ldc_radial_gen.h"
-#include "regmap.h"
-#include "rtl_config.h"
-#include "rtl_ram.h"
+#include "hls/ldc_config.h"
+#include "hls/ldc_mesh_gen.h"
+#include "hls/ldc_poly_gen.h"
+#include "hls/ldc_radial_gen.h"
+#include "host/hw/coord_modes.h"
+#include "host/hw/gen_formats.h"
+#include "host/hw/regmap.h"
+#include "host/util/bits.h"
+#include "rtl_model/rtl_config.h"
+#include "rtl_model/rtl_ram.h"
 
 namespace ldc {
 namespace rtl {
@@ -139,11 +140,7 @@ class CoordGen {
       }
       const std::size_t g = k - static_cast<std::size_t>(kCoreFieldCount);
       const std::uint64_t raw = g < w.fields.size() ? w.fields[g] : 0u;
-      const std::uint64_t mask = (std::uint64_t{1} << f.width) - 1u;
-      std::int64_t val = static_cast<std::int64_t>(raw & mask);
-      if (f.is_signed && (raw & (std::uint64_t{1} << (f.width - 1))) != 0)
-        val -= static_cast<std::int64_t>(std::uint64_t{1} << f.width);
-      f.value = val;
+      f.value = field_value(raw, f.width, f.is_signed);
     }
     GenFormat fmt;
     fmt.coef_frac_bits = default_coef_frac_bits(map.mode);
@@ -202,7 +199,8 @@ class CoordGen {
         pushed = true;
         --pipe_count_;
       }
-      for (int k = latency_ - 1; k > 0; --k) pipe_[static_cast<std::size_t>(k)] = pipe_[static_cast<std::size_t>(k - 1)];
+      for (int k = latency_ - 1; k > 0; --k)
+        pipe_[static_cast<std::size_t>(k)] = pipe_[static_cast<std::size_t>(k - 1)];
       pipe_[0] = Stage();
       if (active_) {
         std::uint64_t w = 0;
@@ -245,8 +243,10 @@ class CoordGen {
       case CoordSource::kRadial:
         w = radial_->eval(u, v, radial_regs_, sizes_.in_w, sizes_.in_h).to_uint64();
         return true;
-      case CoordSource::kMesh: return compute_mesh(w);
-      case CoordSource::kLutStream: break;
+      case CoordSource::kMesh:
+        return compute_mesh(w);
+      case CoordSource::kLutStream:
+        break;
     }
     return false;
   }
@@ -313,7 +313,8 @@ class CoordGen {
       slot_cols_[s] = 0;
     }
     node_banks_[s * 2u + (static_cast<unsigned>(load_col_) & 1u)].write(
-        static_cast<std::size_t>(load_col_ >> 1), node & ((std::uint64_t{1} << MF::kNodeBits) - 1u));
+        static_cast<std::size_t>(load_col_ >> 1),
+        node & ((std::uint64_t{1} << MF::kNodeBits) - 1u));
     slot_cols_[s] = load_col_ + 1;
     if (++load_col_ == mesh_cols_) {
       load_col_ = 0;
@@ -340,8 +341,8 @@ class CoordGen {
   int m_ = 4;
   int mesh_rows_ = 0, mesh_cols_ = 0;
   int load_row_ = 0, load_col_ = 0;
-  std::array<int, 3> slot_row_{};   ///< node row held by each slot (-1 none)
-  std::array<int, 3> slot_cols_{};  ///< nodes of that row written
+  std::array<int, 3> slot_row_{};                   ///< node row held by each slot (-1 none)
+  std::array<int, 3> slot_cols_{};                  ///< nodes of that row written
   std::vector<BankRam<std::uint64_t>> node_banks_;  ///< [slot * 2 + column parity]
   bool node_wait_ = false;
   bool bad_config_ = false;

@@ -10,7 +10,8 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "ldc_config.h"
+#include "hls/ldc_config.h"
+#include "host/util/bits.h"
 
 namespace ldc {
 namespace rtl {
@@ -21,26 +22,22 @@ struct UintOf {
   static_assert(kBits >= 1 && kBits <= 64, "ports are 1..64 bits");
   using type = typename std::conditional<
       kBits <= 8, std::uint8_t,
-      typename std::conditional<kBits <= 16, std::uint16_t,
-                                typename std::conditional<kBits <= 32, std::uint32_t,
-                                                          std::uint64_t>::type>::type>::type;
+      typename std::conditional<
+          kBits <= 16, std::uint16_t,
+          typename std::conditional<kBits <= 32, std::uint32_t, std::uint64_t>::type>::type>::type;
 };
 
 /// Fields of a LUT word of a precision preset (layout in hls/ldc_config.h).
 template <class Precision>
 struct LutFields {
   using Fmt = hw::LutFormat<Precision>;
-  static constexpr int kF = Fmt::kFracBits;      ///< coordinate fraction bits
-  static constexpr int kB = Fmt::kWeightBits;    ///< weight fraction bits
+  static constexpr int kF = Fmt::kFracBits;    ///< coordinate fraction bits
+  static constexpr int kB = Fmt::kWeightBits;  ///< weight fraction bits
   static constexpr int kCoordBits = Fmt::kCoordBits;
   static constexpr std::uint32_t kOne = 1u << kB;  ///< weight 1.0 in UQ1.B
 
   /// Q{I}.{F} coordinate in bits [kCoordBits-1:0] of v, sign-extended.
-  static std::int64_t field(std::uint64_t v) {
-    const std::uint64_t mask = (std::uint64_t{1} << kCoordBits) - 1;
-    const std::uint64_t sign = std::uint64_t{1} << (kCoordBits - 1);
-    return static_cast<std::int64_t>((v & mask) ^ sign) - static_cast<std::int64_t>(sign);
-  }
+  static std::int64_t field(std::uint64_t v) { return sign_extend(v, kCoordBits); }
   static std::int64_t x_raw(std::uint64_t word) { return field(word); }
   static std::int64_t y_raw(std::uint64_t word) { return field(word >> kCoordBits); }
 

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "rtl_config.h"
-#include "rtl_timing.h"
+#include "rtl_model/rtl_config.h"
+#include "rtl_model/rtl_timing.h"
 
 namespace ldc {
 namespace rtl {
@@ -125,8 +125,8 @@ class LutSource {
   }
   /// The raw coordinates of a QuantizedLut-like pair of arrays, packed on the fly into
   /// `coord_bits`-bit fields (saves building the packed copy); x and y must outlive the source.
-  void load(const std::vector<std::int64_t>& x, const std::vector<std::int64_t>& y,
-            int coord_bits, int frames) {
+  void load(const std::vector<std::int64_t>& x, const std::vector<std::int64_t>& y, int coord_bits,
+            int frames) {
     words_.clear();
     x_ = x.data();
     y_ = y.data();
@@ -140,11 +140,12 @@ class LutSource {
   }
   void drive(Core& m) {
     if (!have_ && index_ < total_) {
-      have_ = probability_ >= 1.0 || std::uniform_real_distribution<double>(0, 1)(rng_) < probability_;
+      have_ =
+          probability_ >= 1.0 || std::uniform_real_distribution<double>(0, 1)(rng_) < probability_;
     }
     m.s_axis_lut_tvalid = have_ ? 1 : 0;
-    m.s_axis_lut_tdata = have_ ? static_cast<typename Core::LutData>(word(pos_))
-                               : typename Core::LutData(0);
+    m.s_axis_lut_tdata =
+        have_ ? static_cast<typename Core::LutData>(word(pos_)) : typename Core::LutData(0);
   }
   void after_edge(bool accepted) {
     if (accepted) {
@@ -191,7 +192,8 @@ class VideoSink {
   void drive(Core& m) {
     bool ready = true;
     switch (pattern_.kind) {
-      case ReadyPattern::kAlways: break;
+      case ReadyPattern::kAlways:
+        break;
       case ReadyPattern::kRandom:
         ready = std::uniform_real_distribution<double>(0, 1)(rng_) < pattern_.probability;
         break;
@@ -355,8 +357,8 @@ class MeshSource {
   void drive(Core& m) {
     const bool starved = clock_ >= starve_from_ && clock_ - starve_from_ < starve_clocks_;
     if (!have_ && index_ < total_ && !starved)
-      have_ = probability_ >= 1.0 ||
-              std::uniform_real_distribution<double>(0, 1)(rng_) < probability_;
+      have_ =
+          probability_ >= 1.0 || std::uniform_real_distribution<double>(0, 1)(rng_) < probability_;
     m.s_axis_mesh_tvalid = have_ ? 1 : 0;
     m.s_axis_mesh_tdata = have_ ? words_[pos_] : 0;
   }

@@ -86,7 +86,11 @@ class Fifo {
     if (++head_ == ring_.size()) head_ = 0;
     --count_;
   }
-  void reset() { head_ = 0; count_ = 0; hwm_ = 0; }
+  void reset() {
+    head_ = 0;
+    count_ = 0;
+    hwm_ = 0;
+  }
 
  private:
   [[noreturn]] [[gnu::cold]] [[gnu::noinline]] void fail(const char* what) const {

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // Host driver of the cycle model: images <-> AXI4-Stream beats, timing, status readback.
-#include "rtl_runner.h"
+#include "rtl_model/rtl_runner.h"
 
 #include <algorithm>
 
-#include "core_config.h"
-#include "error.h"
-#include "regmap.h"
-#include "ldc_types.h"
-#include "rtl_core.h"
-#include "rtl_drivers.h"
+#include "hls/ldc_types.h"
+#include "host/flows/generate.h"
+#include "host/hw/regmap.h"
+#include "host/util/error.h"
+#include "rtl_model/rtl_core.h"
+#include "rtl_model/rtl_drivers.h"
 
 namespace ldc {
 namespace rtl {
@@ -22,9 +22,9 @@ void check_image(const cv::Mat& src, PixelKind kind) {
   const int want = image_type_of(kind);
   if (src.type() != want)
     throw Error("image type does not match pixel format " + pixel_kind_name(kind) +
-                (want == CV_16UC1  ? " (needs a 16-bit single-channel image)"
-                 : want == CV_8UC3 ? " (needs an 8-bit 3-channel image)"
-                                   : " (needs an 8-bit single-channel image)"),
+                    (want == CV_16UC1  ? " (needs a 16-bit single-channel image)"
+                     : want == CV_8UC3 ? " (needs an 8-bit 3-channel image)"
+                                       : " (needs an 8-bit single-channel image)"),
                 Error::kInput);
   if (src.cols < 2 || src.rows < 2) throw Error("image smaller than 2x2", Error::kInput);
 }
@@ -45,13 +45,17 @@ std::vector<typename PixelPack<Px>::Tdata> image_to_tdata(const cv::Mat& src) {
       std::uint32_t d = 0;
       for (int c = 0; c < Px::kChannels; ++c) {
         int s;
-        if (Px::kChannels == 3) s = src.at<cv::Vec3b>(v, u)[kFromBgr[c]];
-        else if (src.depth() == CV_16U) s = src.at<std::uint16_t>(v, u);
-        else s = src.at<std::uint8_t>(v, u);
+        if (Px::kChannels == 3)
+          s = src.at<cv::Vec3b>(v, u)[kFromBgr[c]];
+        else if (src.depth() == CV_16U)
+          s = src.at<std::uint16_t>(v, u);
+        else
+          s = src.at<std::uint8_t>(v, u);
         if (s > max_sample)
           throw Error("sample value " + std::to_string(s) + " at (" + std::to_string(u) + ", " +
-                      std::to_string(v) + ") exceeds the " + std::to_string(Px::kBits) +
-                      "-bit pixel format", Error::kInput);
+                          std::to_string(v) + ") exceeds the " + std::to_string(Px::kBits) +
+                          "-bit pixel format",
+                      Error::kInput);
         d |= static_cast<std::uint32_t>(s) << (c * Px::kPadBits);
       }
       out[k] = static_cast<Tdata>(d);
@@ -69,9 +73,12 @@ cv::Mat tdata_to_image(const std::vector<typename PixelPack<Px>::Tdata>& data, i
       const std::uint32_t d = static_cast<std::uint32_t>(data[k]);
       for (int c = 0; c < Px::kChannels; ++c) {
         const std::uint32_t s = (d >> (c * Px::kPadBits)) & Px::kMaxSample;
-        if (Px::kChannels == 3) img.at<cv::Vec3b>(v, u)[kFromBgr[c]] = static_cast<std::uint8_t>(s);
-        else if (Px::kBits > 8) img.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(s);
-        else img.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(s);
+        if (Px::kChannels == 3)
+          img.at<cv::Vec3b>(v, u)[kFromBgr[c]] = static_cast<std::uint8_t>(s);
+        else if (Px::kBits > 8)
+          img.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(s);
+        else
+          img.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(s);
       }
     }
   return img;
@@ -84,7 +91,7 @@ std::uint64_t auto_bound(const std::vector<cv::Mat>& frames, const QuantizedLut&
   const std::int64_t rows = std::max<std::int64_t>(opt.timing.frame_lines(), frames[0].rows) +
                             regs.latency_rows + lut.height + 4;
   const double rate = std::max(1e-3, std::min({opt.out_ready.duty(), opt.lut_valid_probability,
-                                                opt.mesh_valid_probability}));
+                                               opt.mesh_valid_probability}));
   const double clocks = static_cast<double>(frames.size() + 2) * static_cast<double>(line * rows);
   return static_cast<std::uint64_t>(2.0 * clocks / rate) + 100000u + 2u * opt.mesh_starve_clocks;
 }
@@ -162,14 +169,17 @@ RtlRunResult run_typed(const std::vector<cv::Mat>& frames, const QuantizedLut& l
 }
 
 template <class Precision>
-RtlRunResult run_preset(const std::vector<cv::Mat>& frames, PixelKind kind,
-                        const QuantizedLut& lut, const CoreRegisters& regs,
-                        const RtlRunOptions& opt) {
+RtlRunResult run_preset(const std::vector<cv::Mat>& frames, PixelKind kind, const QuantizedLut& lut,
+                        const CoreRegisters& regs, const RtlRunOptions& opt) {
   switch (kind) {
-    case PixelKind::kMono8: return run_typed<PixelMono8, Precision>(frames, lut, regs, opt);
-    case PixelKind::kRgb8: return run_typed<PixelRgb8, Precision>(frames, lut, regs, opt);
-    case PixelKind::kMono10: return run_typed<PixelMono10, Precision>(frames, lut, regs, opt);
-    case PixelKind::kMono12: return run_typed<PixelMono12, Precision>(frames, lut, regs, opt);
+    case PixelKind::kMono8:
+      return run_typed<PixelMono8, Precision>(frames, lut, regs, opt);
+    case PixelKind::kRgb8:
+      return run_typed<PixelRgb8, Precision>(frames, lut, regs, opt);
+    case PixelKind::kMono10:
+      return run_typed<PixelMono10, Precision>(frames, lut, regs, opt);
+    case PixelKind::kMono12:
+      return run_typed<PixelMono12, Precision>(frames, lut, regs, opt);
   }
   throw Error("unknown pixel format");
 }
@@ -198,7 +208,9 @@ GeneratorConfig generator_config_of(const LoadedCore& core) {
   for (std::size_t k = static_cast<std::size_t>(kCoreFieldCount); k < words.size(); ++k)
     g.fields.push_back(static_cast<std::uint32_t>(words[k]));
   switch (core.mode) {
-    case CoordMode::kPoly: g.source = CoordSource::kPoly; break;
+    case CoordMode::kPoly:
+      g.source = CoordSource::kPoly;
+      break;
     case CoordMode::kRadial: {
       g.source = CoordSource::kRadial;
       constexpr int kBits = hw::RadialTableFormatDefault::kEntryBits;
@@ -211,17 +223,22 @@ GeneratorConfig generator_config_of(const LoadedCore& core) {
       g.source = CoordSource::kMesh;
       g.mesh = mesh_node_words(core.mesh, mesh_widths(f.coef_frac_bits));
       break;
-    case CoordMode::kLut: break;
+    case CoordMode::kLut:
+      break;
   }
   return g;
 }
 
 std::uint32_t border_word(PixelKind kind, std::uint32_t sample) {
   switch (kind) {
-    case PixelKind::kMono8: return PixelPack<PixelMono8>::splat(sample);
-    case PixelKind::kRgb8: return PixelPack<PixelRgb8>::splat(sample);
-    case PixelKind::kMono10: return PixelPack<PixelMono10>::splat(sample);
-    case PixelKind::kMono12: return PixelPack<PixelMono12>::splat(sample);
+    case PixelKind::kMono8:
+      return PixelPack<PixelMono8>::splat(sample);
+    case PixelKind::kRgb8:
+      return PixelPack<PixelRgb8>::splat(sample);
+    case PixelKind::kMono10:
+      return PixelPack<PixelMono10>::splat(sample);
+    case PixelKind::kMono12:
+      return PixelPack<PixelMono12>::splat(sample);
   }
   return 0;
 }
@@ -237,18 +254,20 @@ RtlRunResult run_rtl(const std::vector<cv::Mat>& frames, PixelKind kind, const Q
   const VideoTiming& t = options.timing;
   if (!t.back_to_back() && (t.width != frames[0].cols || t.height != frames[0].rows))
     throw Error("timing " + t.name + " has an active area of " + std::to_string(t.width) + "x" +
-                std::to_string(t.height) + " but the frames are " +
-                std::to_string(frames[0].cols) + "x" + std::to_string(frames[0].rows),
+                    std::to_string(t.height) + " but the frames are " +
+                    std::to_string(frames[0].cols) + "x" + std::to_string(frames[0].rows),
                 Error::kUsage);
   const LutFormatInfo want = lut_format(lut.format.preset);
   if (lut.format.frac_bits != want.frac_bits || lut.format.weight_bits != want.weight_bits)
     throw Error("the cycle model is built for the default and opencv presets; this LUT has F = " +
-                std::to_string(lut.format.frac_bits) + ", B = " +
-                std::to_string(lut.format.weight_bits), Error::kUsage);
+                    std::to_string(lut.format.frac_bits) +
+                    ", B = " + std::to_string(lut.format.weight_bits),
+                Error::kUsage);
   if (lut.width < 1 || lut.height < 1 ||
       lut.size() != static_cast<std::size_t>(lut.width) * static_cast<std::size_t>(lut.height))
     throw Error("LUT size does not match its " + std::to_string(lut.width) + "x" +
-                std::to_string(lut.height) + " output", Error::kInput);
+                    std::to_string(lut.height) + " output",
+                Error::kInput);
   if (lut.format.preset == Preset::kOpenCV)
     return run_preset<hw::PrecisionOpenCV>(frames, kind, lut, regs, options);
   return run_preset<hw::PrecisionDefault>(frames, kind, lut, regs, options);

@@ -4,16 +4,15 @@
 #pragma once
 
 #include <cstdint>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
-#include <opencv2/core.hpp>
-
-#include "hls_model.h"
-#include "lut.h"
-#include "rtl_config.h"
-#include "rtl_stats.h"
-#include "rtl_timing.h"
+#include "host/hw/lut.h"
+#include "host/sim/hls_model.h"
+#include "rtl_model/rtl_config.h"
+#include "rtl_model/rtl_stats.h"
+#include "rtl_model/rtl_timing.h"
 
 namespace ldc {
 
@@ -50,10 +49,10 @@ struct RtlRunOptions {
   ReadyPattern out_ready;                      ///< m_axis_video TREADY
   double lut_valid_probability = 1.0;          ///< s_axis_lut TVALID per clock
   std::uint32_t lut_seed = 1;
-  GeneratorConfig generator;                   ///< kLutStream: stream the LUT on s_axis_lut
-  double mesh_valid_probability = 1.0;         ///< s_axis_mesh TVALID per clock
-  std::uint64_t mesh_starve_from = 0;          ///< s_axis_mesh TVALID low for clocks
-  std::uint64_t mesh_starve_clocks = 0;        ///< [from, from + clocks) of the run
+  GeneratorConfig generator;             ///< kLutStream: stream the LUT on s_axis_lut
+  double mesh_valid_probability = 1.0;   ///< s_axis_mesh TVALID per clock
+  std::uint64_t mesh_starve_from = 0;    ///< s_axis_mesh TVALID low for clocks
+  std::uint64_t mesh_starve_clocks = 0;  ///< [from, from + clocks) of the run
   RtlParams params;
   std::string vcd_path;          ///< "" = no trace
   std::uint64_t max_cycles = 0;  ///< 0 = a bound derived from the geometry and the patterns

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // Timing presets and parsers for `ldc simulate` and the runners.
-#include "rtl_timing.h"
+#include "rtl_model/rtl_timing.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <vector>
 
-#include "error.h"
+#include "host/util/error.h"
 
 namespace ldc {
 namespace rtl {
@@ -49,8 +49,10 @@ VideoTiming parse_timing(const std::string& spec) {
   if (spec == "1080p30") return preset("1080p30", 1920, 1080, 280, 45, 74.25e6);
   if (spec == "720p60") return preset("720p60", 1280, 720, 370, 30, 74.25e6);
   if (spec == "640x480p60") return preset("640x480p60", 640, 480, 160, 45, 25.175e6);
-  const std::string usage = "--timing: expected 1080p60, 1080p30, 720p60, 640x480p60 or "
-                            "WxH+HBLANK+VBLANK (e.g. 640x480+160+45), got '" + spec + "'";
+  const std::string usage =
+      "--timing: expected 1080p60, 1080p30, 720p60, 640x480p60 or "
+      "WxH+HBLANK+VBLANK (e.g. 640x480+160+45), got '" +
+      spec + "'";
   const std::vector<std::string> plus = split(spec, '+');
   if (plus.size() != 3) throw Error(usage, Error::kUsage);
   const std::size_t x = plus[0].find_first_of("xX");
@@ -58,8 +60,7 @@ VideoTiming parse_timing(const std::string& spec) {
   VideoTiming t;
   t.name = spec;
   if (!parse_int(plus[0].substr(0, x), t.width) || !parse_int(plus[0].substr(x + 1), t.height) ||
-      !parse_int(plus[1], t.hblank) || !parse_int(plus[2], t.vblank) || t.width < 1 ||
-      t.height < 1)
+      !parse_int(plus[1], t.hblank) || !parse_int(plus[2], t.vblank) || t.width < 1 || t.height < 1)
     throw Error(usage, Error::kUsage);
   return t;
 }
@@ -72,16 +73,21 @@ VideoTiming back_to_back_timing() {
 
 double ReadyPattern::duty() const {
   switch (kind) {
-    case kAlways: return 1.0;
-    case kRandom: return probability;
-    case kPeriodic: return static_cast<double>(on) / static_cast<double>(on + off);
+    case kAlways:
+      return 1.0;
+    case kRandom:
+      return probability;
+    case kPeriodic:
+      return static_cast<double>(on) / static_cast<double>(on + off);
   }
   return 1.0;
 }
 
 ReadyPattern parse_ready_pattern(const std::string& spec) {
-  const std::string usage = "--out-ready: expected always, random:P[:SEED] (0 < P <= 1) or "
-                            "periodic:ON:OFF[:PHASE], got '" + spec + "'";
+  const std::string usage =
+      "--out-ready: expected always, random:P[:SEED] (0 < P <= 1) or "
+      "periodic:ON:OFF[:PHASE], got '" +
+      spec + "'";
   ReadyPattern p;
   const std::vector<std::string> f = split(spec, ':');
   if (f.empty()) throw Error(usage, Error::kUsage);
@@ -110,7 +116,8 @@ ReadyPattern parse_ready_pattern(const std::string& spec) {
 std::string ready_pattern_name(const ReadyPattern& p) {
   char buf[96];
   switch (p.kind) {
-    case ReadyPattern::kAlways: return "always";
+    case ReadyPattern::kAlways:
+      return "always";
     case ReadyPattern::kRandom:
       std::snprintf(buf, sizeof buf, "random:%g:%u", p.probability, p.seed);
       return buf;

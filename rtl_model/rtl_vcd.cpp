@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // VCD writer: header with one scope, clock signal, binary value changes.
-#include "rtl_vcd.h"
+#include "rtl_model/rtl_vcd.h"
 
-#include "error.h"
+#include "host/util/error.h"
 
 namespace ldc {
 namespace rtl {

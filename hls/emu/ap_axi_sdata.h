@@ -19,7 +19,8 @@ struct PayloadWidth {
 };
 template <typename T>
 struct PayloadWidth<T, true> {
-  static constexpr int kValue = BaseTraits<decltype(ap_int_base_of(static_cast<T*>(nullptr)))>::kWidth;
+  static constexpr int kValue =
+      BaseTraits<decltype(ap_int_base_of(static_cast<T*>(nullptr)))>::kWidth;
 };
 
 }  // namespace ap_emu_detail

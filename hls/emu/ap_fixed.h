@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Bit-accurate, header-only stand-in for the Vitis HLS ap_fixed/ap_ufixed types (widths 1..64).
 //
-// ap_fixed<W, I, Q, O, N> holds a W-bit two's-complement raw value r meaning r * 2^(I - W); I may be
-// larger than W or <= 0. Quantization (Q) and overflow (O) apply only when a value is constructed
-// or assigned into a format, exactly like Vitis: arithmetic results are full precision.
+// ap_fixed<W, I, Q, O, N> holds a W-bit two's-complement raw value r meaning r * 2^(I - W); I may
+// be larger than W or <= 0. Quantization (Q) and overflow (O) apply only when a value is
+// constructed or assigned into a format, exactly like Vitis: arithmetic results are full precision.
 // Supported: every Q mode, O in {AP_SAT, AP_SAT_ZERO, AP_SAT_SYM, AP_WRAP}, N = 0.
 // See hls/emu/README.md for the differences from the vendor header.
 #ifndef LDC_EMU_AP_FIXED_H
@@ -46,7 +46,7 @@ struct FxFactory<W, I, false, Q, O> {
 /// the dropped bits below it, neg the sign of the source, lsb the kept least significant bit.
 template <ap_q_mode Q>
 constexpr bool round_up(bool neg, bool lsb, bool qb, bool r) {
-  return Q == AP_RND            ? qb
+  return Q == AP_RND           ? qb
          : Q == AP_RND_ZERO    ? (qb && (neg || r))
          : Q == AP_RND_MIN_INF ? (qb && r)
          : Q == AP_RND_INF     ? (qb && (!neg || r))
@@ -194,9 +194,9 @@ template <typename T>
 using FxOperandType = typename FxOperand<T>::Type;
 
 template <typename A, typename B>
-using EnableFxBinary = typename std::enable_if<
-    FxOperand<A>::kIs && FxOperand<B>::kIs && (FxOperand<A>::kIsFx || FxOperand<B>::kIsFx),
-    int>::type;
+using EnableFxBinary = typename std::enable_if<FxOperand<A>::kIs && FxOperand<B>::kIs &&
+                                                   (FxOperand<A>::kIsFx || FxOperand<B>::kIsFx),
+                                               int>::type;
 template <typename T>
 using EnableFxOperand = typename std::enable_if<FxOperand<T>::kIs, int>::type;
 template <typename T>
@@ -220,10 +220,9 @@ struct FxResultTypes {
 };
 
 template <typename A, typename B>
-using FxBinaryTypes =
-    FxResultTypes<FxTraits<FxOperandType<A>>::kW, FxTraits<FxOperandType<A>>::kI,
-                  FxTraits<FxOperandType<A>>::kS, FxTraits<FxOperandType<B>>::kW,
-                  FxTraits<FxOperandType<B>>::kI, FxTraits<FxOperandType<B>>::kS>;
+using FxBinaryTypes = FxResultTypes<FxTraits<FxOperandType<A>>::kW, FxTraits<FxOperandType<A>>::kI,
+                                    FxTraits<FxOperandType<A>>::kS, FxTraits<FxOperandType<B>>::kW,
+                                    FxTraits<FxOperandType<B>>::kI, FxTraits<FxOperandType<B>>::kS>;
 
 /// bits << k for 0 <= k (k >= 64 gives 0, which is exact modulo 2^64).
 constexpr std::uint64_t shl64(std::uint64_t bits, int k) {
@@ -314,9 +313,13 @@ class ap_fixed_base {
     return r;
   }
   /// Non-vendor: the raw bits, extended to 64 bits (sign-extended when signed).
-  constexpr std::uint64_t emu_bits() const { return static_cast<std::uint64_t>(v_); }
+  constexpr std::uint64_t emu_bits() const {
+    return static_cast<std::uint64_t>(v_);
+  }
   /// Non-vendor: sets the raw bits; bits above W are discarded.
-  constexpr void emu_set_bits(std::uint64_t bits) { v_ = wrap(bits); }
+  constexpr void emu_set_bits(std::uint64_t bits) {
+    v_ = wrap(bits);
+  }
 
   // ---- Conversions out ------------------------------------------------------------------------
   /// The integer part, truncated towards zero like a C cast (Vitis to_ap_int_base(true)).
@@ -332,37 +335,81 @@ class ap_fixed_base {
     const std::uint64_t int_mag = kF >= 64 ? 0 : mag >> static_cast<unsigned>(kF > 0 ? kF : 0);
     return ap_emu_detail::from_bits<R>(neg ? std::uint64_t{0} - int_mag : int_mag);
   }
-  constexpr char to_char() const { return to_ap_int_base().to_char(); }
-  constexpr int to_int() const { return to_ap_int_base().to_int(); }
-  constexpr unsigned to_uint() const { return to_ap_int_base().to_uint(); }
-  constexpr long to_long() const { return to_ap_int_base().to_long(); }
-  constexpr unsigned long to_ulong() const { return to_ap_int_base().to_ulong(); }
-  constexpr long long to_int64() const { return to_ap_int_base().to_int64(); }
-  constexpr unsigned long long to_uint64() const { return to_ap_int_base().to_uint64(); }
+  constexpr char to_char() const {
+    return to_ap_int_base().to_char();
+  }
+  constexpr int to_int() const {
+    return to_ap_int_base().to_int();
+  }
+  constexpr unsigned to_uint() const {
+    return to_ap_int_base().to_uint();
+  }
+  constexpr long to_long() const {
+    return to_ap_int_base().to_long();
+  }
+  constexpr unsigned long to_ulong() const {
+    return to_ap_int_base().to_ulong();
+  }
+  constexpr long long to_int64() const {
+    return to_ap_int_base().to_int64();
+  }
+  constexpr unsigned long long to_uint64() const {
+    return to_ap_int_base().to_uint64();
+  }
   /// Nearest double (ties to even), like Vitis.
-  double to_double() const { return std::ldexp(static_cast<double>(v_), -kF); }
+  double to_double() const {
+    return std::ldexp(static_cast<double>(v_), -kF);
+  }
   /// Nearest float (ties to even).
-  float to_float() const { return std::ldexp(static_cast<float>(v_), -kF); }
+  float to_float() const {
+    return std::ldexp(static_cast<float>(v_), -kF);
+  }
   /// Non-zero test (`if (x)`); other implicit conversions of Vitis are deliberately absent.
-  explicit constexpr operator bool() const { return v_ != 0; }
+  explicit constexpr operator bool() const {
+    return v_ != 0;
+  }
 
-  constexpr int length() const { return W; }
-  constexpr int wl() const { return W; }
-  constexpr int iwl() const { return I; }
-  constexpr ap_q_mode q_mode() const { return Q; }
-  constexpr ap_o_mode o_mode() const { return O; }
-  constexpr int n_bits() const { return N; }
-  constexpr bool is_zero() const { return v_ == 0; }
-  constexpr bool is_neg() const { return S && v_ < 0; }
-  int countLeadingZeros() const { return ap_uint<W>(emu_bits()).countLeadingZeros(); }
+  constexpr int length() const {
+    return W;
+  }
+  constexpr int wl() const {
+    return W;
+  }
+  constexpr int iwl() const {
+    return I;
+  }
+  constexpr ap_q_mode q_mode() const {
+    return Q;
+  }
+  constexpr ap_o_mode o_mode() const {
+    return O;
+  }
+  constexpr int n_bits() const {
+    return N;
+  }
+  constexpr bool is_zero() const {
+    return v_ == 0;
+  }
+  constexpr bool is_neg() const {
+    return S && v_ < 0;
+  }
+  int countLeadingZeros() const {
+    return ap_uint<W>(emu_bits()).countLeadingZeros();
+  }
 
   // ---- Bit and part select on the raw bits ----------------------------------------------------
   af_bit_ref<W, I, S, Q, O, N> operator[](int index) {
     return af_bit_ref<W, I, S, Q, O, N>(this, index);
   }
-  constexpr bool operator[](int index) const { return test(index); }
-  af_bit_ref<W, I, S, Q, O, N> bit(int index) { return af_bit_ref<W, I, S, Q, O, N>(this, index); }
-  constexpr bool bit(int index) const { return test(index); }
+  constexpr bool operator[](int index) const {
+    return test(index);
+  }
+  af_bit_ref<W, I, S, Q, O, N> bit(int index) {
+    return af_bit_ref<W, I, S, Q, O, N>(this, index);
+  }
+  constexpr bool bit(int index) const {
+    return test(index);
+  }
   constexpr bool test(int index) const {
     assert(index >= 0 && index < W && "ap_fixed: bit index out of range");
     return ((emu_bits() >> static_cast<unsigned>(index)) & 1u) != 0;
@@ -374,13 +421,23 @@ class ap_fixed_base {
   af_range_ref<W, I, S, Q, O, N> range(int hi, int lo) const {
     return af_range_ref<W, I, S, Q, O, N>(const_cast<ap_fixed_base*>(this), hi, lo);
   }
-  af_range_ref<W, I, S, Q, O, N> range() { return range(W - 1, 0); }
-  af_range_ref<W, I, S, Q, O, N> range() const { return range(W - 1, 0); }
-  af_range_ref<W, I, S, Q, O, N> operator()(int hi, int lo) { return range(hi, lo); }
-  af_range_ref<W, I, S, Q, O, N> operator()(int hi, int lo) const { return range(hi, lo); }
+  af_range_ref<W, I, S, Q, O, N> range() {
+    return range(W - 1, 0);
+  }
+  af_range_ref<W, I, S, Q, O, N> range() const {
+    return range(W - 1, 0);
+  }
+  af_range_ref<W, I, S, Q, O, N> operator()(int hi, int lo) {
+    return range(hi, lo);
+  }
+  af_range_ref<W, I, S, Q, O, N> operator()(int hi, int lo) const {
+    return range(hi, lo);
+  }
 
   // ---- Unary ------------------------------------------------------------------------------------
-  constexpr bool operator!() const { return v_ == 0; }
+  constexpr bool operator!() const {
+    return v_ == 0;
+  }
   typename RType<W, I, S>::arg1 operator+() const {
     return ap_emu_detail::from_bits<typename RType<W, I, S>::arg1>(emu_bits());
   }
@@ -394,8 +451,12 @@ class ap_fixed_base {
   }
 
   /// Adds/subtracts one (requires 0 <= W - I < 64, as Vitis needs a 1 of W - I + 1 bits).
-  ap_fixed_base& operator++() { return add_one(1); }
-  ap_fixed_base& operator--() { return add_one(-1); }
+  ap_fixed_base& operator++() {
+    return add_one(1);
+  }
+  ap_fixed_base& operator--() {
+    return add_one(-1);
+  }
   ap_fixed_base operator++(int) {
     const ap_fixed_base old = *this;
     add_one(1);
@@ -413,7 +474,8 @@ class ap_fixed_base {
   template <int kShift>
   typename ap_emu_detail::FxFactory<W, I - kShift, S>::Type rshift() const;
 
-  // ---- Compound assignment: full-precision result, then quantized/overflowed into this format ----
+  // ---- Compound assignment: full-precision result, then quantized/overflowed into this format
+  // ----
   template <typename T, ap_emu_detail::EnableFxOperand<T> = 0>
   ap_fixed_base& operator+=(const T& op);
   template <typename T, ap_emu_detail::EnableFxOperand<T> = 0>
@@ -435,13 +497,15 @@ class ap_fixed_base {
   ap_fixed_base& operator>>=(const T& op);
 
  private:
-  static constexpr Storage wrap(std::uint64_t bits) { return ap_emu_detail::Wrap<W, S>::apply(bits); }
+  static constexpr Storage wrap(std::uint64_t bits) {
+    return ap_emu_detail::Wrap<W, S>::apply(bits);
+  }
 
   static std::uint64_t from_double(double d) {
     if (std::isnan(d)) return 0;
     if (std::isinf(d)) return ap_emu_detail::quantize<W, S, Q, O>(d > 0 ? 1 : -1, -1000);
     int e = 0;
-    const double m = std::frexp(d, &e);  // d = m * 2^e, 0.5 <= |m| < 1
+    const double m = std::frexp(d, &e);                           // d = m * 2^e, 0.5 <= |m| < 1
     const auto mant = static_cast<long long>(std::ldexp(m, 53));  // exact
     return ap_emu_detail::quantize<W, S, Q, O>(mant, (53 - e) - kF);
   }
@@ -449,7 +513,8 @@ class ap_fixed_base {
   ap_fixed_base& add_one(int sign) {
     static_assert(kF >= 0 && kF < 64, "hls/emu: ++/-- need 0 <= W - I < 64");
     const ap_emu_detail::Int128 one = ap_emu_detail::Int128{1} << (kF >= 0 && kF < 64 ? kF : 0);
-    const ap_emu_detail::Int128 v = static_cast<ap_emu_detail::Int128>(v_) + (sign > 0 ? one : -one);
+    const ap_emu_detail::Int128 v =
+        static_cast<ap_emu_detail::Int128>(v_) + (sign > 0 ? one : -one);
     emu_set_bits(ap_emu_detail::quantize<W, S, Q, O>(v, 0));
     return *this;
   }
@@ -593,14 +658,14 @@ constexpr std::uint64_t aligned(const ap_fixed_base<W, I, S, Q, O, N>& x) {
   return shl64(x.emu_bits(), kF - (W - I));
 }
 
-#define LDC_EMU_FX_ALIGNED_OP(Name, Op, Kind)                                                    \
-  template <int W1, int I1, bool S1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2,        \
-            bool S2, ap_q_mode Q2, ap_o_mode O2, int N2>                                        \
-  constexpr typename FxResultTypes<W1, I1, S1, W2, I2, S2>::Kind Name(                          \
-      const ap_fixed_base<W1, I1, S1, Q1, O1, N1>& a,                                           \
-      const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& b) {                                         \
-    using T = FxResultTypes<W1, I1, S1, W2, I2, S2>;                                            \
-    return from_bits<typename T::Kind>(aligned<T::kF>(a) Op aligned<T::kF>(b));                 \
+#define LDC_EMU_FX_ALIGNED_OP(Name, Op, Kind)                                                     \
+  template <int W1, int I1, bool S1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, bool S2, \
+            ap_q_mode Q2, ap_o_mode O2, int N2>                                                   \
+  constexpr typename FxResultTypes<W1, I1, S1, W2, I2, S2>::Kind Name(                            \
+      const ap_fixed_base<W1, I1, S1, Q1, O1, N1>& a,                                             \
+      const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& b) {                                           \
+    using T = FxResultTypes<W1, I1, S1, W2, I2, S2>;                                              \
+    return from_bits<typename T::Kind>(aligned<T::kF>(a) Op aligned<T::kF>(b));                   \
   }
 LDC_EMU_FX_ALIGNED_OP(fx_plus, +, Plus)
 LDC_EMU_FX_ALIGNED_OP(fx_minus, -, Minus)
@@ -612,7 +677,8 @@ LDC_EMU_FX_ALIGNED_OP(fx_xor, ^, Logic)
 template <int W1, int I1, bool S1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, bool S2,
           ap_q_mode Q2, ap_o_mode O2, int N2>
 constexpr typename FxResultTypes<W1, I1, S1, W2, I2, S2>::Mult fx_mult(
-    const ap_fixed_base<W1, I1, S1, Q1, O1, N1>& a, const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& b) {
+    const ap_fixed_base<W1, I1, S1, Q1, O1, N1>& a,
+    const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& b) {
   return from_bits<typename FxResultTypes<W1, I1, S1, W2, I2, S2>::Mult>(a.emu_bits() *
                                                                          b.emu_bits());
 }
@@ -621,7 +687,8 @@ constexpr typename FxResultTypes<W1, I1, S1, W2, I2, S2>::Mult fx_mult(
 template <int W1, int I1, bool S1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2, bool S2,
           ap_q_mode Q2, ap_o_mode O2, int N2>
 constexpr typename FxResultTypes<W1, I1, S1, W2, I2, S2>::Div fx_div(
-    const ap_fixed_base<W1, I1, S1, Q1, O1, N1>& a, const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& b) {
+    const ap_fixed_base<W1, I1, S1, Q1, O1, N1>& a,
+    const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& b) {
   using R = typename FxResultTypes<W1, I1, S1, W2, I2, S2>::Div;
   assert(!b.is_zero() && "ap_fixed: division by zero");
   if (b.is_zero()) return R();
@@ -644,14 +711,16 @@ constexpr bool fx_compare_raw(std::uint64_t a, std::uint64_t b, std::true_type /
 /// Extended widths beyond 64 bits: exact comparison of the values.
 template <bool kLess, int WA, bool SA, int WB, bool SB, int kShiftA, int kShiftB>
 inline bool fx_compare_raw(std::uint64_t a, std::uint64_t b, std::false_type /*fits*/) {
-  const Int128 va = (SA ? Int128{static_cast<std::int64_t>(a)} : Int128{a}) * (Int128{1} << kShiftA);
-  const Int128 vb = (SB ? Int128{static_cast<std::int64_t>(b)} : Int128{b}) * (Int128{1} << kShiftB);
+  const Int128 va =
+      (SA ? Int128{static_cast<std::int64_t>(a)} : Int128{a}) * (Int128{1} << kShiftA);
+  const Int128 vb =
+      (SB ? Int128{static_cast<std::int64_t>(b)} : Int128{b}) * (Int128{1} << kShiftB);
   return kLess ? va < vb : va == vb;
 }
 
 /// a < b (kLess) or a == b (!kLess) for two fixed-point values.
-template <bool kLess, int W1, int I1, bool S1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2,
-          int I2, bool S2, ap_q_mode Q2, ap_o_mode O2, int N2>
+template <bool kLess, int W1, int I1, bool S1, ap_q_mode Q1, ap_o_mode O1, int N1, int W2, int I2,
+          bool S2, ap_q_mode Q2, ap_o_mode O2, int N2>
 inline bool fx_compare(const ap_fixed_base<W1, I1, S1, Q1, O1, N1>& a,
                        const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& b) {
   constexpr int kF1 = W1 - I1;
@@ -668,20 +737,19 @@ template <bool kLeft, int W, int I, bool S, ap_q_mode Q, ap_o_mode O, int N, int
 inline typename FxFactory<W, I, S, Q, O>::Type fx_shift(const ap_fixed_base<W, I, S, Q, O, N>& x,
                                                         const ap_int_base<W2, S2>& amount) {
   const ap_int_base<W, S> raw = from_bits<ap_int_base<W, S>>(x.emu_bits());
-  return from_bits<typename FxFactory<W, I, S, Q, O>::Type>(
-      shift<kLeft>(raw, amount).emu_bits());
+  return from_bits<typename FxFactory<W, I, S, Q, O>::Type>(shift<kLeft>(raw, amount).emu_bits());
 }
 
 }  // namespace ap_emu_detail
 
 // ---- Binary operators (Vitis full-precision result types) ---------------------------------------
 
-#define LDC_EMU_FX_BINARY_OP(Op, Fn, Kind)                                                       \
-  template <typename A, typename B, ap_emu_detail::EnableFxBinary<A, B> = 0>                    \
-  constexpr typename ap_emu_detail::FxBinaryTypes<A, B>::Kind operator Op(const A& a,           \
-                                                                          const B& b) {         \
-    return ap_emu_detail::Fn(ap_emu_detail::FxOperand<A>::get(a),                               \
-                             ap_emu_detail::FxOperand<B>::get(b));                              \
+#define LDC_EMU_FX_BINARY_OP(Op, Fn, Kind)                                              \
+  template <typename A, typename B, ap_emu_detail::EnableFxBinary<A, B> = 0>            \
+  constexpr typename ap_emu_detail::FxBinaryTypes<A, B>::Kind operator Op(const A& a,   \
+                                                                          const B& b) { \
+    return ap_emu_detail::Fn(ap_emu_detail::FxOperand<A>::get(a),                       \
+                             ap_emu_detail::FxOperand<B>::get(b));                      \
   }
 LDC_EMU_FX_BINARY_OP(+, fx_plus, Plus)
 LDC_EMU_FX_BINARY_OP(-, fx_minus, Minus)
@@ -692,12 +760,12 @@ LDC_EMU_FX_BINARY_OP(|, fx_or, Logic)
 LDC_EMU_FX_BINARY_OP(^, fx_xor, Logic)
 #undef LDC_EMU_FX_BINARY_OP
 
-#define LDC_EMU_FX_COMPARE_OP(Op, Expr)                                                          \
-  template <typename A, typename B, ap_emu_detail::EnableFxBinary<A, B> = 0>                    \
-  inline bool operator Op(const A& a, const B& b) {                                             \
-    const ap_emu_detail::FxOperandType<A>& fa = ap_emu_detail::FxOperand<A>::get(a);           \
-    const ap_emu_detail::FxOperandType<B>& fb = ap_emu_detail::FxOperand<B>::get(b);           \
-    return Expr;                                                                                \
+#define LDC_EMU_FX_COMPARE_OP(Op, Expr)                                              \
+  template <typename A, typename B, ap_emu_detail::EnableFxBinary<A, B> = 0>         \
+  inline bool operator Op(const A& a, const B& b) {                                  \
+    const ap_emu_detail::FxOperandType<A>& fa = ap_emu_detail::FxOperand<A>::get(a); \
+    const ap_emu_detail::FxOperandType<B>& fb = ap_emu_detail::FxOperand<B>::get(b); \
+    return Expr;                                                                     \
   }
 LDC_EMU_FX_COMPARE_OP(==, ap_emu_detail::fx_compare<false>(fa, fb))
 LDC_EMU_FX_COMPARE_OP(!=, !ap_emu_detail::fx_compare<false>(fa, fb))
@@ -707,14 +775,14 @@ LDC_EMU_FX_COMPARE_OP(<=, !ap_emu_detail::fx_compare<true>(fb, fa))
 LDC_EMU_FX_COMPARE_OP(>=, !ap_emu_detail::fx_compare<true>(fa, fb))
 #undef LDC_EMU_FX_COMPARE_OP
 
-#define LDC_EMU_FX_DOUBLE_COMPARE_OP(Op)                                \
-  template <typename A, ap_emu_detail::EnableFx<A> = 0>                 \
-  inline bool operator Op(const A& a, double d) {                       \
-    return a.to_double() Op d;                                          \
-  }                                                                     \
-  template <typename A, ap_emu_detail::EnableFx<A> = 0>                 \
-  inline bool operator Op(double d, const A& a) {                       \
-    return d Op a.to_double();                                          \
+#define LDC_EMU_FX_DOUBLE_COMPARE_OP(Op)                \
+  template <typename A, ap_emu_detail::EnableFx<A> = 0> \
+  inline bool operator Op(const A& a, double d) {       \
+    return a.to_double() Op d;                          \
+  }                                                     \
+  template <typename A, ap_emu_detail::EnableFx<A> = 0> \
+  inline bool operator Op(double d, const A& a) {       \
+    return d Op a.to_double();                          \
   }
 LDC_EMU_FX_DOUBLE_COMPARE_OP(==)
 LDC_EMU_FX_DOUBLE_COMPARE_OP(!=)
@@ -743,12 +811,12 @@ inline auto operator>>(const A& a, const B& b)
                                         ap_emu_detail::Operand<B>::get(b));
 }
 
-#define LDC_EMU_FX_COMPOUND_OP(Op)                                                        \
-  template <int W, int I, bool S, ap_q_mode Q, ap_o_mode O, int N>                      \
-  template <typename T, ap_emu_detail::EnableFxOperand<T>>                              \
+#define LDC_EMU_FX_COMPOUND_OP(Op)                                                                \
+  template <int W, int I, bool S, ap_q_mode Q, ap_o_mode O, int N>                                \
+  template <typename T, ap_emu_detail::EnableFxOperand<T>>                                        \
   ap_fixed_base<W, I, S, Q, O, N>& ap_fixed_base<W, I, S, Q, O, N>::operator Op##=(const T& op) { \
-    *this = ap_fixed_base(*this Op op);                                                 \
-    return *this;                                                                       \
+    *this = ap_fixed_base(*this Op op);                                                           \
+    return *this;                                                                                 \
   }
 LDC_EMU_FX_COMPOUND_OP(+)
 LDC_EMU_FX_COMPOUND_OP(-)

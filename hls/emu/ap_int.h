@@ -5,8 +5,8 @@
 // what is emulated and where this differs from the vendor header (64-bit cap on result widths,
 // no concatenation, no string constructors, no construction from floating point).
 //
-// Storage is the narrowest integer holding W bits (signed kept sign-extended, unsigned kept zero-extended);
-// every operation is a handful of inline 64-bit instructions.
+// Storage is the narrowest integer holding W bits (signed kept sign-extended, unsigned kept
+// zero-extended); every operation is a handful of inline 64-bit instructions.
 #ifndef LDC_EMU_AP_INT_H
 #define LDC_EMU_AP_INT_H
 
@@ -16,7 +16,15 @@
 #include <type_traits>
 
 /// Quantization modes of ap_fixed (UG1399 order).
-enum ap_q_mode { AP_RND, AP_RND_ZERO, AP_RND_MIN_INF, AP_RND_INF, AP_RND_CONV, AP_TRN, AP_TRN_ZERO };
+enum ap_q_mode {
+  AP_RND,
+  AP_RND_ZERO,
+  AP_RND_MIN_INF,
+  AP_RND_INF,
+  AP_RND_CONV,
+  AP_TRN,
+  AP_TRN_ZERO
+};
 /// Overflow modes of ap_fixed (UG1399 order). AP_WRAP_SM is declared but rejected by ap_fixed.
 enum ap_o_mode { AP_SAT, AP_SAT_ZERO, AP_SAT_SYM, AP_WRAP, AP_WRAP_SM };
 
@@ -38,9 +46,15 @@ namespace ap_emu_detail {
 /// Widest value this emulation stores; wider Vitis result types are capped to it.
 constexpr int kMaxWidth = 64;
 
-constexpr int max_int(int a, int b) { return a > b ? a : b; }
-constexpr int min_int(int a, int b) { return a < b ? a : b; }
-constexpr int cap_width(int w) { return w > kMaxWidth ? kMaxWidth : w; }
+constexpr int max_int(int a, int b) {
+  return a > b ? a : b;
+}
+constexpr int min_int(int a, int b) {
+  return a < b ? a : b;
+}
+constexpr int cap_width(int w) {
+  return w > kMaxWidth ? kMaxWidth : w;
+}
 
 /// The low `w` bits set (w in 0..64).
 constexpr std::uint64_t low_mask(int w) {
@@ -69,9 +83,9 @@ template <int W, bool S>
 struct CompactStorage {
   using Unsigned = typename std::conditional<
       (W <= 8), std::uint8_t,
-      typename std::conditional<(W <= 16), std::uint16_t,
-                                typename std::conditional<(W <= 32), std::uint32_t,
-                                                          std::uint64_t>::type>::type>::type;
+      typename std::conditional<
+          (W <= 16), std::uint16_t,
+          typename std::conditional<(W <= 32), std::uint32_t, std::uint64_t>::type>::type>::type;
   using Signed = typename std::make_signed<Unsigned>::type;
   using type = typename std::conditional<S, Signed, Unsigned>::type;
 };
@@ -128,7 +142,8 @@ struct UnscopedEnum<T, true>
 
 /// How an operand of a mixed ap_int expression is seen: the ap_int_base it converts to.
 /// Built-in integers become ap_int_base<bits, signed> (as Vitis' OP_BIN_WITH_INT), part-selects
-/// ap_int_base<W, false>, bit-selects ap_int_base<1, false>. kIs: a valid operand; kIsAp: an ap type.
+/// ap_int_base<W, false>, bit-selects ap_int_base<1, false>. kIs: a valid operand; kIsAp: an ap
+/// type.
 template <typename T, typename Enable = void>
 struct Operand {
   static constexpr bool kIs = false;
@@ -147,7 +162,8 @@ struct Operand<T, typename std::enable_if<UnscopedEnum<T>::value>::type> {
   using Underlying = typename std::underlying_type<T>::type;
   static constexpr bool kIs = true;
   static constexpr bool kIsAp = false;
-  using Type = ap_int_base<static_cast<int>(sizeof(Underlying) * 8), std::is_signed<Underlying>::value>;
+  using Type =
+      ap_int_base<static_cast<int>(sizeof(Underlying) * 8), std::is_signed<Underlying>::value>;
   static constexpr Type get(T v) { return Type(static_cast<Underlying>(v)); }
 };
 template <typename T>
@@ -167,8 +183,7 @@ using EnableBinary = typename std::enable_if<
 
 /// Enables a shift: the left side is an ap type, the right side any operand.
 template <typename A, typename B>
-using EnableShift =
-    typename std::enable_if<Operand<A>::kIsAp && Operand<B>::kIs, int>::type;
+using EnableShift = typename std::enable_if<Operand<A>::kIsAp && Operand<B>::kIs, int>::type;
 
 template <typename T>
 using EnableOperand = typename std::enable_if<Operand<T>::kIs, int>::type;
@@ -264,71 +279,139 @@ class ap_int_base {
       : v_(wrap(op.to_ap_int_base().emu_bits())) {}
 
   /// Implicit conversion to a 64-bit built-in integer (lets `arr[idx]` and `if (x)` work).
-  constexpr operator RetType() const { return static_cast<RetType>(v_); }
+  constexpr operator RetType() const {
+    return static_cast<RetType>(v_);
+  }
 
-  constexpr bool to_bool() const { return v_ != 0; }
-  constexpr char to_char() const { return static_cast<char>(v_); }
-  constexpr signed char to_schar() const { return static_cast<signed char>(v_); }
-  constexpr unsigned char to_uchar() const { return static_cast<unsigned char>(v_); }
-  constexpr short to_short() const { return static_cast<short>(v_); }
-  constexpr unsigned short to_ushort() const { return static_cast<unsigned short>(v_); }
-  constexpr int to_int() const { return static_cast<int>(v_); }
-  constexpr unsigned to_uint() const { return static_cast<unsigned>(v_); }
-  constexpr long to_long() const { return static_cast<long>(v_); }
-  constexpr unsigned long to_ulong() const { return static_cast<unsigned long>(v_); }
-  constexpr long long to_int64() const { return static_cast<long long>(v_); }
-  constexpr unsigned long long to_uint64() const { return static_cast<unsigned long long>(v_); }
-  constexpr double to_double() const { return static_cast<double>(v_); }
-  constexpr float to_float() const { return static_cast<float>(v_); }
+  constexpr bool to_bool() const {
+    return v_ != 0;
+  }
+  constexpr char to_char() const {
+    return static_cast<char>(v_);
+  }
+  constexpr signed char to_schar() const {
+    return static_cast<signed char>(v_);
+  }
+  constexpr unsigned char to_uchar() const {
+    return static_cast<unsigned char>(v_);
+  }
+  constexpr short to_short() const {
+    return static_cast<short>(v_);
+  }
+  constexpr unsigned short to_ushort() const {
+    return static_cast<unsigned short>(v_);
+  }
+  constexpr int to_int() const {
+    return static_cast<int>(v_);
+  }
+  constexpr unsigned to_uint() const {
+    return static_cast<unsigned>(v_);
+  }
+  constexpr long to_long() const {
+    return static_cast<long>(v_);
+  }
+  constexpr unsigned long to_ulong() const {
+    return static_cast<unsigned long>(v_);
+  }
+  constexpr long long to_int64() const {
+    return static_cast<long long>(v_);
+  }
+  constexpr unsigned long long to_uint64() const {
+    return static_cast<unsigned long long>(v_);
+  }
+  constexpr double to_double() const {
+    return static_cast<double>(v_);
+  }
+  constexpr float to_float() const {
+    return static_cast<float>(v_);
+  }
 
-  constexpr int length() const { return W; }
-  constexpr bool iszero() const { return v_ == 0; }
-  constexpr bool is_zero() const { return v_ == 0; }
+  constexpr int length() const {
+    return W;
+  }
+  constexpr bool iszero() const {
+    return v_ == 0;
+  }
+  constexpr bool is_zero() const {
+    return v_ == 0;
+  }
   /// True when negative (signed types only).
-  constexpr bool sign() const { return S && v_ < 0; }
+  constexpr bool sign() const {
+    return S && v_ < 0;
+  }
 
   /// Non-vendor: the raw W-bit pattern, extended to 64 bits (sign-extended when signed).
-  constexpr std::uint64_t emu_bits() const { return static_cast<std::uint64_t>(v_); }
+  constexpr std::uint64_t emu_bits() const {
+    return static_cast<std::uint64_t>(v_);
+  }
   /// Non-vendor: sets the value from a bit pattern; bits above W are discarded.
-  constexpr void emu_set_bits(std::uint64_t bits) { v_ = wrap(bits); }
+  constexpr void emu_set_bits(std::uint64_t bits) {
+    v_ = wrap(bits);
+  }
 
   // ---- Bit and part select ----------------------------------------------------------------------
-  ap_bit_ref<W, S> operator[](int index) { return ap_bit_ref<W, S>(this, index); }
+  ap_bit_ref<W, S> operator[](int index) {
+    return ap_bit_ref<W, S>(this, index);
+  }
   template <int W2, bool S2>
   ap_bit_ref<W, S> operator[](const ap_int_base<W2, S2>& index) {
     return ap_bit_ref<W, S>(this, index.to_int());
   }
-  constexpr bool operator[](int index) const { return test(index); }
+  constexpr bool operator[](int index) const {
+    return test(index);
+  }
   template <int W2, bool S2>
   constexpr bool operator[](const ap_int_base<W2, S2>& index) const {
     return test(index.to_int());
   }
-  ap_bit_ref<W, S> bit(int index) { return ap_bit_ref<W, S>(this, index); }
-  constexpr bool bit(int index) const { return test(index); }
+  ap_bit_ref<W, S> bit(int index) {
+    return ap_bit_ref<W, S>(this, index);
+  }
+  constexpr bool bit(int index) const {
+    return test(index);
+  }
 
   constexpr bool test(int i) const {
     assert(i >= 0 && i < W && "ap_int: bit index out of range");
     return ((emu_bits() >> static_cast<unsigned>(i)) & 1u) != 0;
   }
-  constexpr bool get_bit(int i) const { return test(i); }
+  constexpr bool get_bit(int i) const {
+    return test(i);
+  }
   constexpr void set_bit(int i, bool v) {
     assert(i >= 0 && i < W && "ap_int: bit index out of range");
     const std::uint64_t m = std::uint64_t{1} << static_cast<unsigned>(i);
     emu_set_bits(v ? (emu_bits() | m) : (emu_bits() & ~m));
   }
-  constexpr void set(int i) { set_bit(i, true); }
-  constexpr void set(int i, bool v) { set_bit(i, v); }
-  constexpr void clear(int i) { set_bit(i, false); }
-  constexpr void invert(int i) { set_bit(i, !test(i)); }
-  constexpr void b_not() { emu_set_bits(~emu_bits()); }
+  constexpr void set(int i) {
+    set_bit(i, true);
+  }
+  constexpr void set(int i, bool v) {
+    set_bit(i, v);
+  }
+  constexpr void clear(int i) {
+    set_bit(i, false);
+  }
+  constexpr void invert(int i) {
+    set_bit(i, !test(i));
+  }
+  constexpr void b_not() {
+    emu_set_bits(~emu_bits());
+  }
 
   /// Part select [hi:lo] (hi >= lo; Vitis' reversed selects with hi < lo are not emulated).
-  ap_range_ref<W, S> range(int hi, int lo) { return ap_range_ref<W, S>(this, hi, lo); }
+  ap_range_ref<W, S> range(int hi, int lo) {
+    return ap_range_ref<W, S>(this, hi, lo);
+  }
   ap_range_ref<W, S> range(int hi, int lo) const {
     return ap_range_ref<W, S>(const_cast<ap_int_base*>(this), hi, lo);
   }
-  ap_range_ref<W, S> range() { return range(W - 1, 0); }
-  ap_range_ref<W, S> range() const { return range(W - 1, 0); }
+  ap_range_ref<W, S> range() {
+    return range(W - 1, 0);
+  }
+  ap_range_ref<W, S> range() const {
+    return range(W - 1, 0);
+  }
   template <int W2, bool S2, int W3, bool S3>
   ap_range_ref<W, S> range(const ap_int_base<W2, S2>& hi, const ap_int_base<W3, S3>& lo) {
     return range(hi.to_int(), lo.to_int());
@@ -337,8 +420,12 @@ class ap_int_base {
   ap_range_ref<W, S> range(const ap_int_base<W2, S2>& hi, const ap_int_base<W3, S3>& lo) const {
     return range(hi.to_int(), lo.to_int());
   }
-  ap_range_ref<W, S> operator()(int hi, int lo) { return range(hi, lo); }
-  ap_range_ref<W, S> operator()(int hi, int lo) const { return range(hi, lo); }
+  ap_range_ref<W, S> operator()(int hi, int lo) {
+    return range(hi, lo);
+  }
+  ap_range_ref<W, S> operator()(int hi, int lo) const {
+    return range(hi, lo);
+  }
   template <int W2, bool S2, int W3, bool S3>
   ap_range_ref<W, S> operator()(const ap_int_base<W2, S2>& hi, const ap_int_base<W3, S3>& lo) {
     return range(hi.to_int(), lo.to_int());
@@ -350,14 +437,24 @@ class ap_int_base {
   }
 
   // ---- Reductions and bit utilities -------------------------------------------------------------
-  constexpr bool and_reduce() const { return (emu_bits() & ap_emu_detail::low_mask(W)) == ap_emu_detail::low_mask(W); }
-  constexpr bool nand_reduce() const { return !and_reduce(); }
-  constexpr bool or_reduce() const { return v_ != 0; }
-  constexpr bool nor_reduce() const { return v_ == 0; }
+  constexpr bool and_reduce() const {
+    return (emu_bits() & ap_emu_detail::low_mask(W)) == ap_emu_detail::low_mask(W);
+  }
+  constexpr bool nand_reduce() const {
+    return !and_reduce();
+  }
+  constexpr bool or_reduce() const {
+    return v_ != 0;
+  }
+  constexpr bool nor_reduce() const {
+    return v_ == 0;
+  }
   bool xor_reduce() const {
     return __builtin_parityll(emu_bits() & ap_emu_detail::low_mask(W)) != 0;
   }
-  bool xnor_reduce() const { return !xor_reduce(); }
+  bool xnor_reduce() const {
+    return !xor_reduce();
+  }
   /// Number of zeros above the most significant one (W when zero).
   int countLeadingZeros() const {
     const std::uint64_t u = emu_bits() & ap_emu_detail::low_mask(W);
@@ -372,10 +469,14 @@ class ap_int_base {
     return *this;
   }
   /// Rotate right by n (0 <= n < W).
-  ap_int_base& rrotate(int n) { return lrotate(n == 0 ? 0 : W - n); }
+  ap_int_base& rrotate(int n) {
+    return lrotate(n == 0 ? 0 : W - n);
+  }
 
   // ---- Unary and increment ----------------------------------------------------------------------
-  constexpr bool operator!() const { return v_ == 0; }
+  constexpr bool operator!() const {
+    return v_ == 0;
+  }
   constexpr typename RType<W, S>::arg1 operator+() const {
     return ap_emu_detail::from_bits<typename RType<W, S>::arg1>(emu_bits());
   }
@@ -396,17 +497,20 @@ class ap_int_base {
     return *this;
   }
   constexpr typename RType<W, S>::arg1 operator++(int) {
-    const typename RType<W, S>::arg1 old = ap_emu_detail::from_bits<typename RType<W, S>::arg1>(emu_bits());
+    const typename RType<W, S>::arg1 old =
+        ap_emu_detail::from_bits<typename RType<W, S>::arg1>(emu_bits());
     ++*this;
     return old;
   }
   constexpr typename RType<W, S>::arg1 operator--(int) {
-    const typename RType<W, S>::arg1 old = ap_emu_detail::from_bits<typename RType<W, S>::arg1>(emu_bits());
+    const typename RType<W, S>::arg1 old =
+        ap_emu_detail::from_bits<typename RType<W, S>::arg1>(emu_bits());
     --*this;
     return old;
   }
 
-  // ---- Compound assignment: compute, then wrap to W bits (Vitis `V op= op2.V`) --------------------
+  // ---- Compound assignment: compute, then wrap to W bits (Vitis `V op= op2.V`)
+  // --------------------
   template <typename T, ap_emu_detail::EnableOperand<T> = 0>
   constexpr ap_int_base& operator+=(const T& op) {
     emu_set_bits(emu_bits() + ap_emu_detail::Operand<T>::get(op).emu_bits());
@@ -652,12 +756,13 @@ constexpr typename Factory<W, S>::Type shift(const ap_int_base<W, S>& x,
 
 // ---- Binary operators (Vitis result widths; any mix of ap types and built-in integers) ----------
 
-#define LDC_EMU_BINARY_OP(Op, Kind)                                                             \
-  template <typename A, typename B, ap_emu_detail::EnableBinary<A, B> = 0>                      \
+#define LDC_EMU_BINARY_OP(Op, Kind)                                                               \
+  template <typename A, typename B, ap_emu_detail::EnableBinary<A, B> = 0>                        \
   constexpr typename ap_emu_detail::BinaryTypes<A, B>::Kind operator Op(const A& a, const B& b) { \
-    return ap_emu_detail::from_bits<typename ap_emu_detail::BinaryTypes<A, B>::Kind>(           \
-        ap_emu_detail::Operand<A>::get(a).emu_bits() Op                                         \
-            ap_emu_detail::Operand<B>::get(b).emu_bits());                                      \
+    return ap_emu_detail::from_bits<typename ap_emu_detail::BinaryTypes<A, B>::Kind>(             \
+        ap_emu_detail::Operand<A>::get(a)                                                         \
+            .emu_bits() Op ap_emu_detail::Operand<B>::get(b)                                      \
+            .emu_bits());                                                                         \
   }
 LDC_EMU_BINARY_OP(+, Plus)
 LDC_EMU_BINARY_OP(-, Minus)
@@ -682,7 +787,8 @@ constexpr auto operator%(const A& a, const B& b)
                                ap_emu_detail::Operand<B>::get(b));
 }
 
-/// x << n and x >> n keep x's type (bits shifted past W are lost); a negative n shifts the other way.
+/// x << n and x >> n keep x's type (bits shifted past W are lost); a negative n shifts the other
+/// way.
 template <typename A, typename B, ap_emu_detail::EnableShift<A, B> = 0>
 constexpr auto operator<<(const A& a, const B& b)
     -> decltype(ap_emu_detail::shift<true>(ap_emu_detail::Operand<A>::get(a),
@@ -704,7 +810,8 @@ constexpr bool operator==(const A& a, const B& b) {
 }
 template <typename A, typename B, ap_emu_detail::EnableBinary<A, B> = 0>
 constexpr bool operator!=(const A& a, const B& b) {
-  return !ap_emu_detail::equal(ap_emu_detail::Operand<A>::get(a), ap_emu_detail::Operand<B>::get(b));
+  return !ap_emu_detail::equal(ap_emu_detail::Operand<A>::get(a),
+                               ap_emu_detail::Operand<B>::get(b));
 }
 template <typename A, typename B, ap_emu_detail::EnableBinary<A, B> = 0>
 constexpr bool operator<(const A& a, const B& b) {

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: Apache-2.0
+// `ldc simulate`: a generated core through the cycle-level model with real video timing.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "cli/simulate.h"
+#include "host/util/error.h"
+
+namespace ldc {
+namespace cli {
+
+void add_simulate_command(CLI::App& app) {
+  auto a = std::make_shared<rtl::SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Run a core through the cycle-level RTL model with real video timing; report latency, "
+      "throughput, cycles per frame, occupancy and status");
+  cmd->add_option("--config", a->config, "core.json written by ldc generate")->required();
+  cmd->add_option("--timing", a->timing,
+                  "1080p60, 1080p30, 720p60, 640x480p60 or WxH+HBLANK+VBLANK (active size = the "
+                  "core's input)")
+      ->capture_default_str();
+  cmd->add_option("--frames", a->frames, "Frames to stream")->capture_default_str();
+  cmd->add_option("--in", a->input, "Input image (default: a synthetic pattern per frame)");
+  cmd->add_option("--out-ready", a->out_ready,
+                  "Output TREADY: always, random:P[:SEED] or periodic:ON:OFF[:PHASE]")
+      ->capture_default_str();
+  cmd->add_option("--vcd", a->vcd, "Write a VCD trace of the ports and main registers");
+  cmd->add_option("--report", a->report, "Write the JSON report");
+  cmd->add_flag("--check-hls", a->check_hls,
+                "Also run the HLS model on every frame and count differing samples");
+  cmd->add_option("--lut-fifo", a->params.lut_fifo_depth, "LUT prefetch FIFO depth (words)")
+      ->capture_default_str();
+  cmd->add_option("--out-fifo", a->params.out_fifo_depth, "Output FIFO depth (beats)")
+      ->capture_default_str();
+  cmd->add_option("--frame-fifo", a->params.frame_fifo_depth, "Frames in flight (1..8)")
+      ->capture_default_str();
+  cmd->callback([a]() {
+    if (a->params.lut_fifo_depth < 1 || a->params.out_fifo_depth < 1 ||
+        a->params.frame_fifo_depth < 1 || a->params.frame_fifo_depth > rtl::kMaxFrameFifoDepth)
+      throw Error("--lut-fifo and --out-fifo must be >= 1, --frame-fifo 1.." +
+                      std::to_string(rtl::kMaxFrameFifoDepth),
+                  Error::kUsage);
+    const rtl::SimulateResult r = rtl::simulate(*a);
+    std::cout << r.summary;
+    if (r.hardware_error)
+      throw Error("the core raised status " + r.status_names + " (report written anyway)",
+                  Error::kHardware);
+    if (r.hls_mismatch)
+      throw Error("the cycle model and the HLS model differ (see the report)", Error::kHardware);
+  });
+}
+
+}  // namespace cli
+}  // namespace ldc

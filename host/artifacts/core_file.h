@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: Apache-2.0
+// core.json and its ROM files: a generated core written out, and read back verified by SHA-256.
+// Formats and hashes only: the computation that fills a GeneratedCore is flows/generate.h.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hls/ldc_config.h"
+#include "host/fit/fit_common.h"
+#include "host/hw/coord_modes.h"
+#include "host/hw/line_plan.h"
+#include "host/hw/lut.h"
+#include "host/hw/regmap.h"
+#include "host/lens/dense_map.h"
+#include "host/sim/hls_model.h"
+
+namespace ldc {
+
+/// core.json version. Version 1 covers every mode: a lut core is unchanged from the original
+/// version 1 layout, and readers that predate the generator modes reject their "mode" clearly.
+constexpr int kCoreFileVersion = 1;
+
+/// A generated core, in memory.
+struct GeneratedCore {
+  nlohmann::json config;  ///< core.json contents (ROM hashes filled by write_core)
+  DenseMap exact;         ///< the exact double-precision backward map
+  QuantizedLut lut;
+  LinePlan plan;
+  int src_width = 0, src_height = 0;
+  // Generator modes: the fitted registers and their report (empty for lut).
+  CoordMode mode = CoordMode::kLut;
+  GenFormat gen_format;
+  RadialParams radial;  ///< poly, radial
+  MeshParams mesh;      ///< mesh
+  FitReport fit;
+  std::vector<std::string> rom_formats;
+};
+
+/// Every ROM image format: mem ($readmemh), coe, mif, h (C header), bin (little-endian words).
+const std::vector<std::string>& all_rom_formats();
+/// The one owner of the default ROM set (GenerateRequest::rom_formats unset, `ldc generate`
+/// without --rom-formats): every format.
+std::vector<std::string> default_rom_formats();
+/// ldc::Error(kUsage) naming the first entry that is not a ROM format.
+void check_rom_formats(const std::vector<std::string>& formats);
+/// The AXI4-Lite register map of a generator core (poly, radial, mesh).
+RegisterMap register_map_of(const GeneratedCore& core, std::uint32_t border);
+
+/// Writes the ROM files and core.json, each atomically, core.json last with the SHA-256 of every
+/// file. lut: DIR/lut.mem ($readmemh) and DIR/lut.bin (little-endian words), plus lut.coe/.mif/.h
+/// when asked for. poly/radial/mesh: regs.{mem,coe,mif,h,bin} (the register words in map order),
+/// table.* (radial) or mesh.* (mesh), regmap.json and regmap.h.
+void write_core(GeneratedCore& core, const std::string& out_dir);
+
+/// A core read back from core.json, ROMs verified against their SHA-256. For a generator mode
+/// `lut` is the generator's output (the HLS generator run in C simulation on the ROM contents).
+struct LoadedCore {
+  nlohmann::json config;
+  std::string path;  ///< core.json path
+  QuantizedLut lut;
+  CoreRegisters regs;
+  std::optional<PixelKind> pixel;  ///< pinned pixel format, if any
+  int src_width = 0, src_height = 0;
+  CoordMode mode = CoordMode::kLut;
+  GenFormat gen_format;
+  RadialParams radial;  ///< poly, radial
+  MeshParams mesh;      ///< mesh
+};
+LoadedCore load_core(const std::string& core_json_path);
+
+}  // namespace ldc

@@ -1,0 +1,374 @@
+// SPDX-License-Identifier: Apache-2.0
+// `ldc generate` as a library: request -> exact map -> quantized LUT or fitted generator -> plan.
+#include "host/flows/generate.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "hls/ldc_config.h"
+#include "host/fit/fit_mesh.h"
+#include "host/fit/fit_poly.h"
+#include "host/fit/fit_radial.h"
+#include "host/hw/regmap.h"
+#include "host/lens/external_map.h"
+#include "host/lens/lens_io.h"
+#include "host/util/error.h"
+#include "host/util/sha256.h"
+#include "host/util/version.h"
+
+namespace ldc {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
+  const auto x = text.find_first_of("xX");
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    std::size_t n1 = 0, n2 = 0;
+    const int w = std::stoi(text.substr(0, x), &n1);
+    const int h = std::stoi(text.substr(x + 1), &n2);
+    if (n1 != x || n2 != text.size() - x - 1 || w < 1 || h < 1) throw std::invalid_argument("bad");
+    return {w, h};
+  } catch (const std::exception&) {
+    throw Error(option + ": expected WxH with positive integers, got '" + text + "'",
+                Error::kUsage);
+  }
+}
+
+namespace {
+
+CameraMatrix camera_from(const json& j) {
+  return CameraMatrix{j.at("fx").get<double>(), j.at("fy").get<double>(), j.at("cx").get<double>(),
+                      j.at("cy").get<double>()};
+}
+
+json camera_json(const CameraMatrix& k) {
+  return json{{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}};
+}
+
+json format_json(const LutFormatInfo& f) {
+  return json{{"coord_int_bits", f.int_bits},
+              {"coord_frac_bits", f.frac_bits},
+              {"weight_bits", f.weight_bits},
+              {"coord_bits", f.coord_bits},
+              {"word_bits", f.word_bits},
+              {"outside_code", f.outside_raw},
+              {"layout", "x = bits[" + std::to_string(f.coord_bits - 1) + ":0], y = bits[" +
+                             std::to_string(f.word_bits - 1) + ":" + std::to_string(f.coord_bits) +
+                             "], each signed two's complement Q" + std::to_string(f.int_bits) +
+                             "." + std::to_string(f.frac_bits) + " source pixels"}};
+}
+
+json widths_json(CoordMode mode, int coef_frac) {
+  if (mode == CoordMode::kMesh) {
+    const MeshWidths w = mesh_widths(coef_frac);
+    return json{{"offset_int_bits", w.offset_int}, {"offset_frac_bits", w.offset_frac},
+                {"node_bits", w.node_bits},        {"weight_frac_bits", w.weight_frac},
+                {"min_log2_spacing", w.min_log2},  {"max_log2_spacing", w.max_log2},
+                {"max_cols", w.max_cols},          {"buffer_rows", w.buffer_rows}};
+  }
+  const RadialWidths w = radial_widths(mode, coef_frac);
+  json j{{"centre", "Q" + std::to_string(w.centre_int) + "." + std::to_string(w.centre_frac)},
+         {"gain", "UQ1." + std::to_string(w.gain_bits - 1)},
+         {"shift_bits", w.shift_bits},
+         {"norm", "Q" + std::to_string(w.norm_int) + "." + std::to_string(w.norm_frac)},
+         {"s", "UQ" + std::to_string(w.s_int) + "." + std::to_string(w.s_frac)},
+         {"tangential", "Q" + std::to_string(w.tang_int) + "." + std::to_string(w.tang_frac)},
+         {"basis", "Q" + std::to_string(w.basis_int) + "." + std::to_string(w.basis_frac)},
+         {"displacement", "Q" + std::to_string(w.disp_int) + "." + std::to_string(w.disp_frac)},
+         {"scale", "UQ" + std::to_string(w.scale_int) + "." + std::to_string(w.scale_frac)},
+         {"offset", "Q" + std::to_string(w.offset_int) + "." + std::to_string(w.offset_frac)},
+         {"tangential_terms", w.tangential}};
+  if (mode == CoordMode::kPoly) {
+    j["coefficient"] = "Q" + std::to_string(w.coef_int) + "." + std::to_string(w.coef_frac);
+    j["max_degree"] = w.max_degree;
+  } else {
+    j["table_entry"] = "Q" + std::to_string(w.table_int) + "." + std::to_string(w.table_frac);
+    j["table_entries"] = w.entries;
+    j["table_log2_intervals"] = w.table_log2;
+    j["interpolation_fraction_bits"] = w.interp_frac;
+  }
+  return j;
+}
+
+json fit_json(const FitReport& r, double bound) {
+  return json{{"max_coord_error_px", r.quantized.stats.max},
+              {"mean_coord_error_px", r.quantized.stats.mean},
+              {"worst_u", r.quantized.stats.worst_u},
+              {"worst_v", r.quantized.stats.worst_v},
+              {"pixels_compared", r.quantized.stats.count},
+              {"outside_mismatch", r.quantized.outside_mismatch},
+              {"bound_px", bound},
+              {"unquantized_max_px", r.fit_max},
+              {"unquantized_mean_px", r.fit_mean},
+              {"used_pixels", r.used_pixels},
+              {"fit_samples", r.samples},
+              {"minimax_iterations", r.iterations},
+              {"kept_iteration", r.best_iteration},
+              {"notes", r.notes}};
+}
+
+json cost_json(const ModeCost& c) {
+  json mults = json::array();
+  for (const MultiplierCost& m : c.multipliers)
+    mults.push_back(json{{"stage", m.stage},
+                         {"a_bits", m.a_bits},
+                         {"b_bits", m.b_bits},
+                         {"count", m.count},
+                         {"dsp48", m.dsp48}});
+  return json{{"map_bits", c.map_bits},
+              {"onchip_bits", c.onchip_bits},
+              {"bram18", c.bram18},
+              {"dsp48", c.dsp48},
+              {"multipliers", mults}};
+}
+
+// Fits the generator of req.mode to core.exact and fills core.lut with its bit-accurate output.
+void fit_generator(GeneratedCore& core, const GenerateRequest& req, const LensModel* lens,
+                   const OutputGeometry* geo) {
+  core.gen_format = default_gen_format(req.mode, req.preset);
+  if (req.coef_frac_bits != 0) core.gen_format.coef_frac_bits = req.coef_frac_bits;
+  check_generator_compiled(req.mode, core.gen_format);
+  const int w = core.src_width, h = core.src_height;
+  if ((req.mode == CoordMode::kPoly || req.mode == CoordMode::kRadial) && lens == nullptr)
+    throw Error("--mode " + coord_mode_name(req.mode) +
+                    " fits a radial evaluator to a lens model: give --lens (an external map has "
+                    "no radial structure; use --mode mesh)",
+                Error::kUsage);
+  switch (req.mode) {
+    case CoordMode::kLut:
+      break;
+    case CoordMode::kPoly: {
+      PolyFitOptions po;
+      po.degree = req.poly_degree;
+      po.tangential = req.tangential;
+      const PolyModel m =
+          fit_poly_model(core.exact, evaluator_input_camera(*lens), geo->camera, w, h, po);
+      RadialFit f = quantize_poly(m, core.exact, core.gen_format, req.max_coord_error);
+      core.radial = f.params;
+      core.lut = std::move(f.lut);
+      core.fit = f.report;
+      break;
+    }
+    case CoordMode::kRadial: {
+      RadialFitOptions ro;
+      ro.tangential = req.tangential;
+      const RadialModel m =
+          fit_radial_model(core.exact, evaluator_input_camera(*lens), geo->camera, w, h, ro);
+      RadialFit f = quantize_radial(m, core.exact, core.gen_format, req.max_coord_error);
+      core.radial = f.params;
+      core.lut = std::move(f.lut);
+      core.fit = f.report;
+      break;
+    }
+    case CoordMode::kMesh: {
+      MeshFitOptions mo;
+      mo.log2_spacing = req.mesh_log2;
+      mo.fitted = !req.mesh_sampled;
+      if (lens != nullptr) {
+        const LensModel l = *lens;
+        const CameraMatrix k = geo->camera;
+        mo.exact_at = [l, k](double u, double v, double* x, double* y) {
+          return distort_point(l, (u - k.cx) / k.fx, (v - k.cy) / k.fy, x, y);
+        };
+      }
+      const MeshModel m = fit_mesh_model(core.exact, w, h, mo);
+      MeshFit f = quantize_mesh(m, core.exact, core.gen_format, req.max_coord_error);
+      core.mesh = f.params;
+      core.lut = std::move(f.lut);
+      core.fit = f.report;
+      break;
+    }
+  }
+}
+
+}  // namespace
+
+void apply_generate_options(const json& o, GenerateRequest& req) {
+  try {
+    if (o.contains("mode")) req.mode = coord_mode_from_name(o.at("mode").get<std::string>());
+    if (o.contains("poly_degree")) req.poly_degree = o.at("poly_degree").get<int>();
+    if (o.contains("tangential")) req.tangential = o.at("tangential").get<bool>();
+    if (o.contains("mesh_spacing")) {
+      const int sp = o.at("mesh_spacing").get<int>();
+      int m = 0;
+      while ((1 << m) < sp && m < 30) ++m;
+      if ((1 << m) != sp)
+        throw Error("mesh_spacing " + std::to_string(sp) + " is not a power of two", Error::kUsage);
+      req.mesh_log2 = m;
+    }
+    if (o.contains("mesh_sampled")) req.mesh_sampled = o.at("mesh_sampled").get<bool>();
+    if (o.contains("coef_frac_bits")) req.coef_frac_bits = o.at("coef_frac_bits").get<int>();
+    if (o.contains("max_coord_error")) req.max_coord_error = o.at("max_coord_error").get<double>();
+    if (o.contains("rom_formats")) {
+      req.rom_formats = o.at("rom_formats").get<std::vector<std::string>>();
+      check_rom_formats(*req.rom_formats);
+    }
+  } catch (const json::exception& e) {
+    throw Error(std::string("generator options: ") + e.what(), Error::kInput);
+  }
+}
+
+MapSource prepare_map_source(const GenerateRequest& req) {
+  MapSource ms;
+  if ((req.lens_path || req.lens_model) && (req.map_x || req.map_y))
+    throw Error("give either --lens or --map-x/--map-y, not both", Error::kUsage);
+  if (req.lens_path && req.lens_model)
+    throw Error("internal: both a lens file and an in-memory lens model", Error::kUsage);
+  if (req.lens_path || req.lens_model) {
+    LensModel lens = req.lens_model ? *req.lens_model : load_lens(*req.lens_path, req.force_kind);
+    const std::string origin = req.lens_path ? *req.lens_path : std::string("lens model");
+    if (req.in_width) {
+      lens.image_width = *req.in_width;
+      lens.image_height = *req.in_height;
+    }
+    if (lens.image_width <= 0 || lens.image_height <= 0)
+      throw Error(origin + ": the lens file does not give the image size; pass --in-size WxH",
+                  Error::kUsage);
+    const OutputGeometry geo = make_output_geometry(lens, req.geometry);
+    ms.exact = compute_backward_map(lens, geo, req.map_options);
+    ms.src_width = lens.image_width;
+    ms.src_height = lens.image_height;
+    ms.source =
+        json{{"kind", "lens"},
+             {"lens", lens_to_json(lens)},
+             {"lens_file", req.lens_path ? fs::path(*req.lens_path).filename().string()
+                                         : std::string("(in memory)")},
+             {"geometry",
+              {{"width", geo.width}, {"height", geo.height}, {"camera", camera_json(geo.camera)}}},
+             {"clip", req.map_options.clip_invalid}};
+    ms.lens = lens;
+    ms.geometry = geo;
+  } else if (req.map_x && req.map_y) {
+    ms.exact = load_external_map(*req.map_x, *req.map_y);
+    ms.src_width = req.in_width ? *req.in_width : ms.exact.width;
+    ms.src_height = req.in_height ? *req.in_height : ms.exact.height;
+    ms.source = json{{"kind", "external_map"},
+                     {"map_x", fs::absolute(*req.map_x).lexically_normal().string()},
+                     {"map_y", fs::absolute(*req.map_y).lexically_normal().string()},
+                     {"map_x_sha256", sha256_hex_file(*req.map_x)},
+                     {"map_y_sha256", sha256_hex_file(*req.map_y)}};
+  } else {
+    throw Error("give --lens FILE, or both --map-x FILE and --map-y FILE", Error::kUsage);
+  }
+  return ms;
+}
+
+GeneratedCore build_core(const GenerateRequest& req) {
+  GeneratedCore core;
+  MapSource ms = prepare_map_source(req);
+  core.exact = std::move(ms.exact);
+  core.src_width = ms.src_width;
+  core.src_height = ms.src_height;
+  const json source = ms.source;
+  const std::optional<LensModel>& used_lens = ms.lens;
+  const std::optional<OutputGeometry>& used_geo = ms.geometry;
+
+  core.mode = req.mode;
+  if (req.rom_formats) check_rom_formats(*req.rom_formats);
+  core.rom_formats = req.rom_formats ? *req.rom_formats : default_rom_formats();
+  if (req.mode == CoordMode::kLut) {
+    core.lut = quantize_map(core.exact, req.preset, core.src_width, core.src_height);
+  } else {
+    fit_generator(core, req, used_lens ? &*used_lens : nullptr, used_geo ? &*used_geo : nullptr);
+  }
+  core.plan = plan_line_buffer(core.lut, core.src_width, core.src_height);
+  check_capacity(core.plan);
+
+  const LutFormatInfo& fmt = core.lut.format;
+  const std::int64_t lut_bits = static_cast<std::int64_t>(core.lut.size()) * fmt.word_bits;
+  json memory{{"lut_bits", lut_bits}, {"lut_bits_per_pixel", fmt.word_bits}};
+  if (req.pixel) {
+    const int bpp = pixel_bits(*req.pixel) * pixel_channels(*req.pixel);
+    memory["line_buffer_bits"] = core.plan.buffer_bits(bpp, hw::kMaxWidth);
+    memory["line_buffer_bits_at_input_width"] = core.plan.buffer_bits(bpp, core.src_width);
+  } else {
+    memory["line_buffer_bits_per_sample_bit"] = core.plan.buffer_bits(1, hw::kMaxWidth);
+    memory["line_buffer_bits_per_sample_bit_at_input_width"] =
+        core.plan.buffer_bits(1, core.src_width);
+  }
+  core.config =
+      json{{"format", "ldc-core"},
+           {"version", kCoreFileVersion},
+           {"mode", coord_mode_name(req.mode)},
+           {"precision", preset_name(req.preset)},
+           {"pixel_format", req.pixel ? json(pixel_kind_name(*req.pixel)) : json(nullptr)},
+           {"input", {{"width", core.src_width}, {"height", core.src_height}}},
+           {"output", {{"width", core.lut.width}, {"height", core.lut.height}}},
+           {"border", req.border},
+           {"lut_format", format_json(fmt)},
+           {"line_buffer",
+            {{"rows", core.plan.line_rows},
+             {"latency_rows", core.plan.latency_rows},
+             {"max_row_span", core.plan.max_row_span},
+             {"row_setting_n", core.plan.row_for_n},
+             {"row_setting_l", core.plan.row_for_l},
+             {"capacity_rows", hw::kMaxLineRows}}},
+           {"schedule",
+            {{"period_rows", core.plan.period_rows},
+             {"period_cols", core.plan.period_cols},
+             {"cycles_per_frame", core.plan.cycles_per_frame()}}},
+           {"memory", memory},
+           {"hw",
+            {{"max_width", hw::kMaxWidth},
+             {"max_height", hw::kMaxHeight},
+             {"max_line_rows", hw::kMaxLineRows}}},
+           {"source", source},
+           {"generator", std::string("ldc ") + kLdcVersion}};
+  if (req.mode == CoordMode::kLut) return core;
+
+  // Generator modes: the fitted registers, the fit's report and the cost estimate.
+  const int log2 = req.mode == CoordMode::kMesh ? core.mesh.log2_spacing : 0;
+  const ModeCost cost =
+      generator_cost(req.mode, core.gen_format, core.lut.width, core.lut.height, log2);
+  core.config["memory"]["map_bits"] = cost.map_bits;
+  core.config["memory"]["full_lut_bits"] = lut_bits;
+  core.config["memory"]["generator_onchip_bits"] = cost.onchip_bits;
+  json gen{{"mode", coord_mode_name(req.mode)},
+           {"coef_frac_bits", core.gen_format.coef_frac_bits},
+           {"widths", widths_json(req.mode, core.gen_format.coef_frac_bits)},
+           {"fit", fit_json(core.fit, req.max_coord_error)},
+           {"cost", cost_json(cost)}};
+  if (req.mode == CoordMode::kPoly) {
+    gen["degree"] = req.poly_degree;
+    gen["tangential_fitted"] = req.tangential;
+  } else if (req.mode == CoordMode::kRadial) {
+    gen["tangential_fitted"] = req.tangential;
+  } else {
+    gen["log2_spacing"] = core.mesh.log2_spacing;
+    gen["spacing"] = 1 << core.mesh.log2_spacing;
+    gen["cols"] = core.mesh.cols;
+    gen["rows"] = core.mesh.rows;
+    gen["nodes_fitted"] = !req.mesh_sampled;
+  }
+  json regs = json::object();
+  for (const RegField& f : register_map_of(core, req.border).fields) regs[f.name] = f.value;
+  gen["registers"] = regs;
+  core.config["coord_generator"] = gen;
+  return core;
+}
+
+DenseMap exact_map_of(const LoadedCore& core) {
+  const json& src = core.config.at("source");
+  const std::string kind = src.at("kind").get<std::string>();
+  if (kind == "lens") {
+    const LensModel lens = lens_from_json(src.at("lens"), core.path + " (embedded lens)");
+    OutputGeometry geo;
+    geo.width = src.at("geometry").at("width").get<int>();
+    geo.height = src.at("geometry").at("height").get<int>();
+    geo.camera = camera_from(src.at("geometry").at("camera"));
+    MapOptions mo;
+    mo.clip_invalid = src.value("clip", false);
+    return compute_backward_map(lens, geo, mo);
+  }
+  const std::string mx = src.at("map_x").get<std::string>();
+  const std::string my = src.at("map_y").get<std::string>();
+  if (sha256_hex_file(mx) != src.at("map_x_sha256").get<std::string>() ||
+      sha256_hex_file(my) != src.at("map_y_sha256").get<std::string>())
+    throw Error(core.path + ": external map files changed since the core was generated (" + mx +
+                    ", " + my + ")",
+                Error::kInput);
+  return load_external_map(mx, my);
+}
+
+}  // namespace ldc

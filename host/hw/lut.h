@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: Apache-2.0
+// Full-LUT coordinate generation: exact double map -> fixed-point LUT words of a precision preset.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "host/lens/dense_map.h"
+
+namespace ldc {
+
+/// The two precision presets of hls/ldc_config.h.
+enum class Preset { kDefault, kOpenCV };
+Preset preset_from_name(const std::string& name);  ///< "default" | "opencv"; ldc::Error otherwise
+std::string preset_name(Preset p);
+
+/// Word lengths of a preset, read from hw::LutFormat (the one source of truth).
+struct LutFormatInfo {
+  Preset preset = Preset::kDefault;
+  int int_bits = 0;              ///< I: signed integer bits of a coordinate
+  int frac_bits = 0;             ///< F: fractional bits of a coordinate
+  int weight_bits = 0;           ///< B: interpolation weight fraction bits
+  int coord_bits = 0;            ///< I + F
+  int word_bits = 0;             ///< 2 (I + F): one LUT word
+  std::int64_t outside_raw = 0;  ///< the "far outside" code, -2^(I+F-1)
+};
+LutFormatInfo lut_format(Preset p);
+
+/// Raw fixed-point LUT: value = raw / 2^F. Row-major, width x height output pixels.
+struct QuantizedLut {
+  int width = 0, height = 0;
+  LutFormatInfo format;
+  std::vector<std::int64_t> x, y;
+  std::size_t size() const { return x.size(); }
+};
+
+/// Quantizes an exact map for a src_w x src_h source.
+///  - default preset: raw = floor(v * 2^F + 0.5) (round half up) from the double value;
+///  - opencv preset: exactly what cv::convertMaps does to a CV_32FC1 map: v is first rounded to
+///    float, then raw = cvRound(float(v) * 32), i.e. round half to even;
+///  - a position whose 2x2 window lies wholly outside the source after quantization (floor(x)
+///    < -1 or >= W, same for y), or a NaN entry, is encoded as outside_raw in both coordinates.
+QuantizedLut quantize_map(const DenseMap& map, Preset preset, int src_w, int src_h);
+
+/// The exact value of every fixed-point coordinate (raw / 2^F), as doubles; outside_raw entries
+/// keep their numeric value (-2^(I-1)). This is what `ldc coords` writes.
+DenseMap lut_values(const QuantizedLut& lut);
+
+/// As lut_values, but outside codes become NaN (for error statistics against the exact map).
+DenseMap lut_to_map(const QuantizedLut& lut);
+
+/// Packs x into bits [I+F-1:0] and y into [2(I+F)-1:I+F] (two's complement), as hw::LutFormat.
+std::vector<std::uint64_t> lut_words(const QuantizedLut& lut);
+/// Inverse of lut_words.
+QuantizedLut lut_from_words(const std::vector<std::uint64_t>& words, int width, int height,
+                            Preset preset);
+
+}  // namespace ldc

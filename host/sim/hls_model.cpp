@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: Apache-2.0
+// Host driver of the HLS core: image <-> AXI4-Stream beats, LUT -> LUT stream, status readback.
+#include "host/sim/hls_model.h"
+
+#include <memory>
+
+#include "hls/ldc_core.h"
+#include "hls_stream.h"
+#include "host/util/error.h"
+
+namespace ldc {
+
+PixelKind pixel_kind_from_name(const std::string& name) {
+  if (name == "mono8") return PixelKind::kMono8;
+  if (name == "rgb8") return PixelKind::kRgb8;
+  if (name == "mono10") return PixelKind::kMono10;
+  if (name == "mono12") return PixelKind::kMono12;
+  throw Error("unknown pixel format '" + name + "' (expected mono8, rgb8, mono10 or mono12)",
+              Error::kUsage);
+}
+
+std::string pixel_kind_name(PixelKind k) {
+  switch (k) {
+    case PixelKind::kMono8:
+      return "mono8";
+    case PixelKind::kRgb8:
+      return "rgb8";
+    case PixelKind::kMono10:
+      return "mono10";
+    case PixelKind::kMono12:
+      return "mono12";
+  }
+  return "?";
+}
+
+int pixel_bits(PixelKind k) {
+  return k == PixelKind::kMono10 ? 10 : k == PixelKind::kMono12 ? 12 : 8;
+}
+int pixel_channels(PixelKind k) {
+  return k == PixelKind::kRgb8 ? 3 : 1;
+}
+
+PixelKind pixel_kind_for_image(const cv::Mat& img) {
+  if (img.type() == CV_8UC1) return PixelKind::kMono8;
+  if (img.type() == CV_8UC3) return PixelKind::kRgb8;
+  if (img.type() == CV_16UC1) return PixelKind::kMono12;
+  throw Error("unsupported image type (channels " + std::to_string(img.channels()) + ", depth " +
+                  std::to_string(img.depth()) + "): the core takes 8-bit mono/RGB or 16-bit mono",
+              Error::kInput);
+}
+
+std::string status_flag_names(std::uint32_t flags) {
+  static const char* const kNames[] = {"schedule_violation", "outside",        "partial_border",
+                                       "sof_missing",        "sof_unexpected", "eol_early",
+                                       "eol_missing",        "config_error"};
+  std::string s;
+  for (unsigned b = 0; b < 8; ++b)
+    if (flags & (1u << b)) s += (s.empty() ? "" : "|") + std::string(kNames[b]);
+  return s.empty() ? "none" : s;
+}
+
+namespace {
+
+template <class Px>
+typename Px::Tdata source_tdata(const cv::Mat& src, int u, int v) {
+  const int max_sample = static_cast<int>(Px::kMaxSample);
+  typename Px::Tdata d = 0;
+  for (int c = 0; c < Px::kChannels; ++c) {
+    int s;
+    if (Px::kChannels == 3) {
+      // OpenCV BGR -> UG934 order: channel 0 = G, 1 = B, 2 = R.
+      static const int kFromBgr[3] = {1, 0, 2};
+      s = src.at<cv::Vec3b>(v, u)[kFromBgr[c]];
+    } else if (src.depth() == CV_16U) {
+      s = src.at<std::uint16_t>(v, u);
+    } else {
+      s = src.at<std::uint8_t>(v, u);
+    }
+    if (s > max_sample)
+      throw Error("sample value " + std::to_string(s) + " at (" + std::to_string(u) + ", " +
+                      std::to_string(v) + ") exceeds the " + std::to_string(Px::kBits) +
+                      "-bit pixel format",
+                  Error::kInput);
+    d.range(c * Px::kPadBits + Px::kBits - 1, c * Px::kPadBits) = static_cast<unsigned>(s);
+  }
+  return d;
+}
+
+template <class Core>
+void push_source_row(const cv::Mat& src, int v, hls::stream<typename Core::Beat>& s) {
+  using Px = typename Core::Px;
+  for (int u = 0; u < src.cols; ++u) {
+    typename Core::Beat b;
+    b.data = source_tdata<Px>(src, u, v);
+    b.keep = -1;
+    b.strb = -1;
+    b.user = (u == 0 && v == 0) ? 1 : 0;
+    b.last = (u == src.cols - 1) ? 1 : 0;
+    b.id = 0;
+    b.dest = 0;
+    s.write(b);
+  }
+}
+
+template <class Core>
+void push_lut_row(const QuantizedLut& lut, int v, hls::stream<typename Core::LutWord>& s) {
+  const int b = lut.format.coord_bits;
+  const std::uint64_t mask = (std::uint64_t{1} << b) - 1;
+  const std::size_t base = static_cast<std::size_t>(v) * static_cast<std::size_t>(lut.width);
+  for (int u = 0; u < lut.width; ++u) {
+    const std::size_t i = base + static_cast<std::size_t>(u);
+    s.write(typename Core::LutWord((static_cast<std::uint64_t>(lut.x[i]) & mask) |
+                                   ((static_cast<std::uint64_t>(lut.y[i]) & mask) << b)));
+  }
+}
+
+template <class Px>
+void store_output(const typename Px::Word& px, cv::Mat& image, int u, int v) {
+  for (int c = 0; c < Px::kChannels; ++c) {
+    const unsigned s =
+        static_cast<unsigned>(px.range(c * Px::kBits + Px::kBits - 1, c * Px::kBits).to_uint64());
+    if (Px::kChannels == 3) {
+      static const int kToBgr[3] = {1, 0, 2};
+      image.at<cv::Vec3b>(v, u)[kToBgr[c]] = static_cast<std::uint8_t>(s);
+    } else if (Px::kBits > 8) {
+      image.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(s);
+    } else {
+      image.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>(s);
+    }
+  }
+}
+
+template <class Px>
+CoreConfig<Px> make_config(const cv::Mat& src, const QuantizedLut& lut, const CoreRegisters& regs) {
+  CoreConfig<Px> cfg;
+  cfg.in_width = src.cols;
+  cfg.in_height = src.rows;
+  cfg.out_width = lut.width;
+  cfg.out_height = lut.height;
+  cfg.line_rows = regs.line_rows;
+  cfg.latency_rows = regs.latency_rows;
+  typename Px::Word border = 0;
+  for (int c = 0; c < Px::kChannels; ++c)
+    border.range(c * Px::kBits + Px::kBits - 1, c * Px::kBits) = regs.border;
+  cfg.border = border;
+  return cfg;
+}
+
+CoreStatusHost to_host(const CoreStatus& st) {
+  CoreStatusHost h;
+  h.flags = static_cast<std::uint32_t>(st.flags.to_uint64());
+  h.schedule_violations = st.schedule_violations.to_uint64();
+  h.outside_pixels = st.outside_pixels.to_uint64();
+  h.partial_pixels = st.partial_pixels.to_uint64();
+  h.stream_errors = st.stream_errors.to_uint64();
+  h.in_pixels = st.in_pixels.to_uint64();
+  h.out_pixels = st.out_pixels.to_uint64();
+  h.cycles = st.cycles.to_uint64();
+  return h;
+}
+
+/// Drives the core one row period at a time: each stream holds at most one row, so a 1080p
+/// frame stays in cache. Executes exactly the clocks run_frame executes (begin_frame, T x C
+/// clock(), end_frame); a test checks the two drivers agree pixel for pixel.
+template <class Px, class Precision>
+HlsRun run_typed(const cv::Mat& src, const QuantizedLut& lut, const CoreRegisters& regs,
+                 bool whole_frame) {
+  using Core = LutCore<Px, Precision>;
+  const int type = Px::kChannels == 3 ? CV_8UC3 : (Px::kBits > 8 ? CV_16UC1 : CV_8UC1);
+  HlsRun run;
+  run.image = cv::Mat(lut.height, lut.width, type, cv::Scalar::all(0));
+  hls::stream<typename Core::Beat> s_video("s_video");
+  hls::stream<typename Core::LutWord> s_lut("s_lut");
+  hls::stream<typename Core::Beat> m_video("m_video");
+  const CoreConfig<Px> cfg = make_config<Px>(src, lut, regs);
+  auto core = std::make_unique<Core>();  // the line buffer is megabytes: never on the stack
+  CoreStatus status;
+  std::size_t produced = 0;
+  const std::size_t out_total =
+      static_cast<std::size_t>(lut.width) * static_cast<std::size_t>(lut.height);
+  auto drain = [&]() {
+    while (!m_video.empty()) {
+      const typename Core::Beat b = m_video.read();
+      if (produced < out_total)
+        store_output<Px>(Core::unpack(b.data), run.image,
+                         static_cast<int>(produced % static_cast<std::size_t>(lut.width)),
+                         static_cast<int>(produced / static_cast<std::size_t>(lut.width)));
+      ++produced;
+    }
+  };
+  if (whole_frame) {
+    for (int v = 0; v < src.rows; ++v) push_source_row<Core>(src, v, s_video);
+    for (int v = 0; v < lut.height; ++v) push_lut_row<Core>(lut, v, s_lut);
+    core->run_frame(s_video, s_lut, m_video, cfg, status);
+    drain();
+  } else {
+    typename Core::FrameState st;
+    if (core->begin_frame(cfg, st)) {
+      for (int t = 0; t < st.period_rows; ++t) {
+        if (t < src.rows) push_source_row<Core>(src, t, s_video);
+        const int y = t - st.lat;
+        if (y >= 0 && y < lut.height) push_lut_row<Core>(lut, y, s_lut);
+        for (int c = 0; c < st.period_cols; ++c) core->clock(st, s_video, s_lut, m_video);
+        drain();
+      }
+    }
+    Core::end_frame(st, status);
+  }
+  run.status = to_host(status);
+  run.lut_words_left = s_lut.size();
+  run.video_beats_left = s_video.size();
+  run.reads_while_empty = s_video.emu_reads_while_empty() + s_lut.emu_reads_while_empty();
+  if (produced != (run.status.flags & hw::kStatusConfigError ? 0 : out_total))
+    throw Error("internal: the core produced " + std::to_string(produced) + " pixels, expected " +
+                    std::to_string(out_total),
+                Error::kHardware);
+  return run;
+}
+
+template <class Precision>
+HlsRun run_preset(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
+                  const CoreRegisters& regs, bool whole) {
+  switch (kind) {
+    case PixelKind::kMono8:
+      return run_typed<PixelMono8, Precision>(src, lut, regs, whole);
+    case PixelKind::kRgb8:
+      return run_typed<PixelRgb8, Precision>(src, lut, regs, whole);
+    case PixelKind::kMono10:
+      return run_typed<PixelMono10, Precision>(src, lut, regs, whole);
+    case PixelKind::kMono12:
+      return run_typed<PixelMono12, Precision>(src, lut, regs, whole);
+  }
+  throw Error("unknown pixel format");
+}
+
+}  // namespace
+
+HlsRun run_hls_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
+                     const CoreRegisters& regs, HlsDriver driver) {
+  const bool whole = driver == HlsDriver::kWholeFrame;
+  const int want_type = kind == PixelKind::kRgb8    ? CV_8UC3
+                        : kind == PixelKind::kMono8 ? CV_8UC1
+                                                    : CV_16UC1;
+  if (src.type() != want_type)
+    throw Error("image type does not match pixel format " + pixel_kind_name(kind) +
+                    (want_type == CV_16UC1  ? " (needs a 16-bit single-channel image)"
+                     : want_type == CV_8UC3 ? " (needs an 8-bit 3-channel image)"
+                                            : " (needs an 8-bit single-channel image)"),
+                Error::kInput);
+  if (src.cols < 2 || src.rows < 2) throw Error("image smaller than 2x2", Error::kInput);
+  if (lut.format.preset == Preset::kOpenCV)
+    return run_preset<hw::PrecisionOpenCV>(src, kind, lut, regs, whole);
+  return run_preset<hw::PrecisionDefault>(src, kind, lut, regs, whole);
+}
+
+}  // namespace ldc

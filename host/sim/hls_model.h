@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: Apache-2.0
+// Runs images through the bit-accurate HLS core (hls/ldc_core.h) on the host.
+#pragma once
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "hls/ldc_config.h"
+#include "host/hw/line_plan.h"
+#include "host/hw/lut.h"
+
+namespace ldc {
+
+/// Pixel formats the core is built for (hls/ldc_types.h).
+enum class PixelKind { kMono8, kRgb8, kMono10, kMono12 };
+PixelKind pixel_kind_from_name(const std::string& name);  ///< mono8|rgb8|mono10|mono12
+std::string pixel_kind_name(PixelKind k);
+int pixel_bits(PixelKind k);  ///< bits per sample
+int pixel_channels(PixelKind k);
+/// The format an image implies: 8-bit 1/3 channels -> mono8/rgb8, 16-bit 1 channel -> mono12.
+PixelKind pixel_kind_for_image(const cv::Mat& img);
+
+/// CoreStatus read back as plain integers.
+struct CoreStatusHost {
+  std::uint32_t flags = 0;
+  std::uint64_t schedule_violations = 0, outside_pixels = 0, partial_pixels = 0;
+  std::uint64_t stream_errors = 0, in_pixels = 0, out_pixels = 0, cycles = 0;
+};
+/// "schedule_violation|outside" etc., "none" for 0.
+std::string status_flag_names(std::uint32_t flags);
+
+struct HlsRun {
+  cv::Mat image;  ///< out_height x out_width, CV_8UC1/CV_8UC3/CV_16UC1
+  CoreStatusHost status;
+  std::size_t lut_words_left = 0;     ///< LUT words not consumed (0 for a well-formed run)
+  std::size_t video_beats_left = 0;   ///< input beats not consumed
+  std::size_t reads_while_empty = 0;  ///< C-sim stream underflows (0 for a well-formed run)
+};
+
+struct CoreRegisters {
+  int line_rows = 0;         ///< N
+  int latency_rows = 0;      ///< L
+  std::uint32_t border = 0;  ///< every channel takes this sample value
+};
+
+/// How the C simulation is driven. kRowByRow (the default) feeds one row period at a time and is
+/// fast; kWholeFrame fills the streams with the whole frame and calls run_frame(), the top's
+/// exact call. Both execute the same clocks and give the same outputs and status.
+enum class HlsDriver { kRowByRow, kWholeFrame };
+
+/// Streams `src` (CV_8UC1, CV_8UC3 in OpenCV's BGR order, or CV_16UC1 with samples < 2^bits)
+/// and the LUT through LutCore<format, preset> and collects the output frame. Throws ldc::Error
+/// if the image does not match the pixel format or holds out-of-range samples.
+HlsRun run_hls_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
+                     const CoreRegisters& regs, HlsDriver driver = HlsDriver::kRowByRow);
+
+}  // namespace ldc

@@ -1,0 +1,391 @@
+// SPDX-License-Identifier: Apache-2.0
+// Broken input streams into the cycle model: early/late/missing TLAST, missing SOF, SOF mid-frame,
+// missing and extra lines, frames of the wrong size, random corruption. Each case sets its
+// documented status bit, completes the frame with the documented fill (checked bit-exactly
+// against the HLS model run on the equivalent repaired image), resynchronizes at the next SOF
+// and finishes within a bounded number of clocks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "host/hw/line_plan.h"
+#include "host/hw/lut.h"
+#include "host/sim/hls_model.h"
+#include "rtl_model/rtl_config.h"
+#include "rtl_model/rtl_core.h"
+#include "rtl_model/rtl_drivers.h"
+#include "rtl_model/rtl_runner.h"
+
+namespace ldc {
+namespace {
+
+using Core8 = rtl::RtlCore<PixelMono8, hw::PrecisionDefault>;
+using Source = rtl::VideoSource<Core8>;
+
+constexpr int kW = 64, kH = 48;
+constexpr std::uint32_t kBorder = 99;
+constexpr std::uint64_t kMaxClocks = 400000;  // every case finishes in well under this
+
+cv::Mat test_image(std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> d(0, 255);
+  cv::Mat img(kH, kW, CV_8UC1);
+  for (int v = 0; v < kH; ++v)
+    for (int u = 0; u < kW; ++u)
+      img.at<std::uint8_t>(v, u) = static_cast<std::uint8_t>((u * 5 + v * 3 + d(rng) / 4) & 255);
+  return img;
+}
+
+/// A gentle barrel map: every output row reads a few source rows, borders appear at the corners.
+struct MapSetup {
+  QuantizedLut lut;
+  LinePlan plan;
+  CoreRegisters regs;
+  MapSetup() {
+    DenseMap m(kW, kH);
+    const double f = 50.0, cx = (kW - 1) / 2.0, cy = (kH - 1) / 2.0;
+    for (int v = 0; v < kH; ++v)
+      for (int u = 0; u < kW; ++u) {
+        const double x = (u - cx) / f, y = (v - cy) / f, r2 = x * x + y * y;
+        const double kr = 1 - 0.2 * r2;
+        m.x[m.index(u, v)] = cx + 1.1 * f * x * kr;
+        m.y[m.index(u, v)] = cy + 1.1 * f * y * kr;
+      }
+    lut = quantize_map(m, Preset::kDefault, kW, kH);
+    plan = plan_line_buffer(lut, kW, kH);
+    regs = CoreRegisters{plan.line_rows, plan.latency_rows, kBorder};
+  }
+};
+
+/// The model, driven with 64x48 frames in a 80 x 52 raster (16 blank clocks, 4 blank lines).
+class StreamRig {
+ public:
+  explicit StreamRig(int frames_of_lut = 8)
+      : h_(rtl::RtlParams(), rtl::parse_timing("64x48+16+4"), kW, kH, rtl::ReadyPattern()) {
+    h_.reset();
+    h_.lut.load(lut_words(setup_.lut), frames_of_lut);
+    h_.configure(
+        rtl::RegisterSet{kW, kH, kW, kH, setup_.regs.line_rows, setup_.regs.latency_rows, kBorder});
+  }
+  /// Queues `img` (any size: its size is what the source sends) with optional line lengths and
+  /// beat edits.
+  void send(const cv::Mat& img, std::vector<int> line_beats = {}, Source::Edit edit = nullptr) {
+    Source::Frame f;
+    f.width = img.cols;
+    f.height = img.rows;
+    f.pixels.assign(img.data, img.data + img.total());
+    f.line_beats = std::move(line_beats);
+    f.edit = std::move(edit);
+    h_.video.add_frame(std::move(f));
+  }
+  /// Runs to idle; fails the test if that takes more than kMaxClocks (a deadlock).
+  void run() {
+    const std::uint64_t start = h_.core.cycle();
+    ASSERT_TRUE(h_.run_until_idle(kMaxClocks)) << "no progress after " << kMaxClocks << " clocks";
+    clocks_ = h_.core.cycle() - start;
+  }
+  std::uint32_t flags() const { return h_.core.status_flags(); }
+  rtl::RtlStats stats() const { return h_.core.stats(); }
+  std::size_t frames_out() const { return h_.sink.complete_frames(); }
+  std::size_t framing_errors() const { return h_.sink.framing_errors(); }
+  cv::Mat frame(std::size_t i) const {
+    cv::Mat m(kH, kW, CV_8UC1);
+    const auto& f = h_.sink.frames().at(i);
+    std::copy(f.begin(), f.end(), m.data);
+    return m;
+  }
+  /// The HLS model's output for `src` (a well-formed kW x kH image).
+  cv::Mat hls(const cv::Mat& src) const {
+    return run_hls_model(src, PixelKind::kMono8, setup_.lut, setup_.regs).image;
+  }
+  rtl::Harness<Core8>& harness() { return h_; }
+  std::uint64_t clocks() const { return clocks_; }
+
+ private:
+  MapSetup setup_;
+  rtl::Harness<Core8> h_;
+  std::uint64_t clocks_ = 0;
+};
+
+int differing(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  return cv::countNonZero(d);
+}
+
+/// `img` with rows [row0, kH) from column col0 on (row0 only) and all later rows set to border.
+cv::Mat filled_from(const cv::Mat& img, int row0, int col0) {
+  cv::Mat out = img.clone();
+  for (int v = row0; v < kH; ++v)
+    for (int u = (v == row0 ? col0 : 0); u < kW; ++u) out.at<std::uint8_t>(v, u) = kBorder;
+  return out;
+}
+
+constexpr std::uint32_t kStreamBits = hw::kStatusSofMissing | hw::kStatusSofUnexpected |
+                                      hw::kStatusEolEarly | hw::kStatusEolMissing |
+                                      rtl::kStatusLinesMissing | rtl::kStatusLinesExtra;
+
+// ----- the reference: well-formed frames ---------------------------------------------------------
+
+TEST(RtlStream, WellFormedFramesHaveNoStreamErrors) {
+  StreamRig rig;
+  const cv::Mat a = test_image(1), b = test_image(2);
+  rig.send(a);
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits, 0u) << rtl::status_names(rig.flags());
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(a)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+  EXPECT_EQ(rig.stats().stream_errors, 0u);
+  EXPECT_EQ(rig.stats().dropped_beats, 0u);
+}
+
+// ----- line errors
+// ---------------------------------------------------------------------------------
+
+TEST(RtlStream, EarlyTlastPadsTheLineWithTheBorder) {
+  StreamRig rig;
+  const cv::Mat a = test_image(3), b = test_image(4);
+  std::vector<int> beats(kH, kW);
+  beats[5] = 20;  // line 5 ends after 20 pixels (TLAST on the 20th)
+  rig.send(a, beats);
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits, std::uint32_t{hw::kStatusEolEarly});
+  EXPECT_EQ(rig.stats().stream_errors, 1u);
+  ASSERT_EQ(rig.frames_out(), 2u);
+  cv::Mat want = a.clone();
+  for (int u = 20; u < kW; ++u) want.at<std::uint8_t>(5, u) = kBorder;
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(want)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);  // the next frame is clean
+  EXPECT_EQ(rig.stats().in_pixels, 2u * kW * kH - 44u);
+}
+
+TEST(RtlStream, LateTlastDropsTheExtraPixels) {
+  StreamRig rig;
+  const cv::Mat a = test_image(5), b = test_image(6);
+  std::vector<int> beats(kH, kW);
+  beats[7] = kW + 6;  // TLAST six pixels late
+  rig.send(a, beats);
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits, std::uint32_t{hw::kStatusEolMissing});
+  EXPECT_EQ(rig.stats().dropped_beats, 6u);
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(a)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+}
+
+TEST(RtlStream, MissingTlastSwallowsTheNextLineAndTheFrameIsFilled) {
+  StreamRig rig;
+  const cv::Mat a = test_image(7), b = test_image(8);
+  // No TLAST at the end of line 3: the line ends at in_width, beats are dropped up to the next
+  // TLAST (all of line 4), so the frame receives 47 lines; the next SOF fills row 47.
+  rig.send(a, {}, [](int line, int col, Source::Beat& beat) {
+    if (line == 3 && col == kW - 1) beat.last = false;
+    return true;
+  });
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits,
+            std::uint32_t{hw::kStatusEolMissing | rtl::kStatusLinesMissing});
+  EXPECT_EQ(rig.stats().dropped_beats, static_cast<std::uint64_t>(kW));
+  ASSERT_EQ(rig.frames_out(), 2u);
+  cv::Mat want = a.clone();
+  for (int v = 4; v < kH - 1; ++v) a.row(v + 1).copyTo(want.row(v));
+  want.row(kH - 1).setTo(kBorder);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(want)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+}
+
+// ----- frame errors
+// ---------------------------------------------------------------------------------
+
+TEST(RtlStream, MissingSofDropsThatFrameAndResyncsAtTheNext) {
+  StreamRig rig;
+  const cv::Mat a = test_image(9), b = test_image(10), c = test_image(11);
+  rig.send(a);
+  rig.send(b, {}, [](int line, int col, Source::Beat& beat) {
+    if (line == 0 && col == 0) beat.user = false;
+    return true;
+  });
+  rig.send(c);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits, std::uint32_t{hw::kStatusSofMissing});
+  EXPECT_EQ(rig.stats().dropped_beats, static_cast<std::uint64_t>(kW * kH));
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(a)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(c)), 0);
+}
+
+TEST(RtlStream, SofMidLineCutsTheFrameFillsItAndStartsTheNext) {
+  StreamRig rig;
+  const cv::Mat a = test_image(12), b = test_image(13);
+  // The source abandons frame a in line 20 after 30 pixels (no TLAST) and starts frame b.
+  std::vector<int> beats(21, kW);
+  beats[20] = 30;
+  rig.send(a.rowRange(0, 21).clone(), beats, [](int line, int col, Source::Beat& beat) {
+    if (line == 20 && col == 29) beat.last = false;
+    return true;
+  });
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits,
+            std::uint32_t{hw::kStatusSofUnexpected | rtl::kStatusLinesMissing});
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(filled_from(a, 20, 30))), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+  EXPECT_EQ(rig.framing_errors(), 0u);
+}
+
+TEST(RtlStream, MissingLinesAreFilledWithTheBorder) {
+  StreamRig rig;
+  const cv::Mat a = test_image(14), b = test_image(15);
+  rig.send(a.rowRange(0, 40).clone());  // 40 of 48 lines, then the next SOF
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits, std::uint32_t{rtl::kStatusLinesMissing});
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(filled_from(a, 40, 0))), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+}
+
+TEST(RtlStream, ExtraLinesAreDropped) {
+  StreamRig rig;
+  const cv::Mat a = test_image(16), b = test_image(17);
+  cv::Mat tall(kH + 3, kW, CV_8UC1);
+  a.copyTo(tall.rowRange(0, kH));
+  tall.rowRange(kH, kH + 3).setTo(7);
+  rig.send(tall);
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits, std::uint32_t{rtl::kStatusLinesExtra});
+  EXPECT_EQ(rig.stats().dropped_beats, 3u * kW);
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(a)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+}
+
+TEST(RtlStream, SmallerFrameIsPaddedAndFilled) {
+  StreamRig rig;
+  const cv::Mat a = test_image(18), b = test_image(19);
+  rig.send(a(cv::Rect(0, 0, kW - 4, kH - 4)).clone());  // 60 x 44
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits,
+            std::uint32_t{hw::kStatusEolEarly | rtl::kStatusLinesMissing});
+  EXPECT_EQ(rig.stats().stream_errors, static_cast<std::uint64_t>(kH - 4 + 1));
+  ASSERT_EQ(rig.frames_out(), 2u);
+  cv::Mat want = filled_from(a, kH - 4, 0);
+  want(cv::Rect(kW - 4, 0, 4, kH)).setTo(kBorder);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(want)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+}
+
+TEST(RtlStream, LargerFrameIsCropped) {
+  StreamRig rig;
+  const cv::Mat a = test_image(20), b = test_image(21);
+  cv::Mat big(kH + 4, kW + 6, CV_8UC1, cv::Scalar::all(3));
+  a.copyTo(big(cv::Rect(0, 0, kW, kH)));
+  rig.send(big);  // 70 x 52
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits,
+            std::uint32_t{hw::kStatusEolMissing | rtl::kStatusLinesExtra});
+  EXPECT_EQ(rig.stats().dropped_beats, static_cast<std::uint64_t>(kH * 6 + 4 * (kW + 6)));
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(a)), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+}
+
+TEST(RtlStream, StreamThatStopsMidFrameCompletesWhenTheNextSofArrives) {
+  StreamRig rig;
+  const cv::Mat a = test_image(22), b = test_image(23);
+  rig.send(a.rowRange(0, 10).clone());
+  // Then nothing for four frame times (every beat of four frames dropped), then a clean frame.
+  for (int k = 0; k < 4; ++k)
+    rig.send(cv::Mat(1, kW, CV_8UC1, cv::Scalar::all(0)), {},
+             [](int, int, Source::Beat&) { return false; });
+  rig.send(b);
+  rig.run();
+  EXPECT_EQ(rig.flags() & kStreamBits, std::uint32_t{rtl::kStatusLinesMissing});
+  ASSERT_EQ(rig.frames_out(), 2u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(filled_from(a, 10, 0))), 0);
+  EXPECT_EQ(differing(rig.frame(1), rig.hls(b)), 0);
+}
+
+TEST(RtlStream, ConfigErrorFrameIsDroppedAndAFixedConfigRecovers) {
+  StreamRig rig;
+  rtl::Harness<Core8>& h = rig.harness();
+  h.write_reg(rtl::kRegLineRows, 1);  // N = 1 < 2: invalid
+  h.write_reg(rtl::kRegControl, rtl::kControlEnable | rtl::kControlCommit);
+  const cv::Mat a = test_image(24), b = test_image(25);
+  rig.send(a);
+  while (h.core.stats().dropped_beats == 0) h.step();
+  EXPECT_NE(rig.flags() & hw::kStatusConfigError, 0u);
+  MapSetup s;
+  h.write_reg(rtl::kRegLineRows, static_cast<std::uint32_t>(s.regs.line_rows));
+  h.write_reg(rtl::kRegControl, rtl::kControlEnable | rtl::kControlCommit);
+  rig.send(b);
+  rig.run();
+  ASSERT_EQ(rig.frames_out(), 1u);
+  EXPECT_EQ(differing(rig.frame(0), rig.hls(b)), 0);
+  EXPECT_EQ(rig.stats().dropped_beats, static_cast<std::uint64_t>(kW * kH));
+  EXPECT_EQ(rig.flags() & kStreamBits, 0u) << rtl::status_names(rig.flags());
+}
+
+// ----- random corruption
+// ------------------------------------------------------------------------------
+
+TEST(RtlStream, RandomCorruptionNeverDeadlocksAndResynchronizes) {
+  const std::uint32_t seed0 = 4242u;
+  for (std::uint32_t seed = seed0; seed < seed0 + 6u; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    StreamRig rig(64);
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> rows(kH - 6, kH + 6), cols(kW - 8, kW + 8), pick(0, 999);
+    for (int k = 0; k < 4; ++k) {
+      const cv::Mat img = test_image(seed * 10u + static_cast<std::uint32_t>(k));
+      cv::Mat sent(rows(rng), kW + 8, CV_8UC1, cv::Scalar::all(1));
+      img.rowRange(0, std::min(kH, sent.rows))
+          .copyTo(sent(cv::Rect(0, 0, kW, std::min(kH, sent.rows))));
+      std::vector<int> beats(static_cast<std::size_t>(sent.rows), kW);
+      for (int& b : beats)
+        if (pick(rng) < 80) b = cols(rng);
+      const std::uint32_t edit_seed = static_cast<std::uint32_t>(rng());
+      auto edit_rng = std::make_shared<std::mt19937>(edit_seed);
+      rig.send(sent, beats, [edit_rng](int, int, Source::Beat& beat) {
+        const int r = std::uniform_int_distribution<int>(0, 9999)(*edit_rng);
+        if (r < 3)
+          beat.user = !beat.user;
+        else if (r < 6)
+          beat.last = !beat.last;
+        return r >= 9990 ? false : true;
+      });
+    }
+    const cv::Mat clean = test_image(seed);
+    rig.send(clean);
+    rig.run();
+    std::printf(
+        "seed %u: %zu frames out, %llu stream errors, %llu dropped beats, %llu clocks, %s\n", seed,
+        rig.frames_out(), static_cast<unsigned long long>(rig.stats().stream_errors),
+        static_cast<unsigned long long>(rig.stats().dropped_beats),
+        static_cast<unsigned long long>(rig.clocks()), rtl::status_names(rig.flags()).c_str());
+    // Every output frame is well-formed, every started frame came out, the last one is exact.
+    EXPECT_EQ(rig.framing_errors(), 0u);
+    EXPECT_EQ(rig.stats().frames_out, rig.stats().frames_in);
+    ASSERT_GE(rig.frames_out(), 1u);
+    EXPECT_EQ(differing(rig.frame(rig.frames_out() - 1), rig.hls(clean)), 0);
+    EXPECT_NE(rig.flags() & kStreamBits, 0u);
+    EXPECT_LT(rig.clocks(), kMaxClocks);
+  }
+}
+
+}  // namespace
+}  // namespace ldc
