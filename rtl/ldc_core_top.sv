@@ -1,0 +1,1374 @@
+// SPDX-License-Identifier: Apache-2.0
+// ldc_core_top: the full-LUT lens-distortion-correction core in SystemVerilog 2012.
+//
+// The cycle behaviour is the cycle model's (rtl_model/rtl_core*.h, docs/rtl-model.md): the same
+// ports, the same registers, the same row-period schedule and pipeline, so the Verilated RTL is
+// compared with the model cycle for cycle (testbench/rtl/test_verilog_cosim.cpp).
+//
+//   s_axis_lut -> LUT FIFO -> S0 coordinate -> S1 decode (floor, weights, inside, due period)
+//     --issue: four bank reads--> S2 (block-RAM output latches) -> S3 horizontal pass
+//     -> S4 vertical pass + rounding -> output FIFO -> m_axis_video
+//   s_axis_video -> framing (SOF/EOL checks, pad, fill, drop) -> one bank write per clock
+//
+// Issue to m_axis_video: 4 clocks. Latency (first input pixel to first output pixel) =
+// LATENCY_ROWS x line period + 4 clocks. II = 1 with OUT_FIFO_DEPTH >= 5.
+// Line buffer: four simple-dual-port RAMs (absolute row parity x column parity), each
+// ceil(MAX_ROWS/2) slots of ceil(MAX_WIDTH/2) words; row a lives in slot (a >> 1) mod slots.
+// Q-formats: LUT coordinates Q{LUT_COORD_INT_BITS}.{COORD_FRAC}; weights UQ1.{WEIGHT_BITS};
+// horizontal pass UQ{PIXEL_BITS}.{WEIGHT_BITS}; vertical pass UQ{PIXEL_BITS}.{2 WEIGHT_BITS},
+// rounded half up to UQ{PIXEL_BITS}.0 in S4 (the only rounding).
+//
+// Widths and maxima come from ldc_config_pkg (generated from hls/ldc_config.h).
+// MODE selects the coordinate source: 0 = s_axis_lut. The generator modes (1 poly, 2 radial,
+// 3 mesh) are not implemented in RTL yet; elaborating them fails on purpose.
+module ldc_core_top #(
+    parameter int MAX_WIDTH = ldc_config_pkg::MAX_WIDTH,  // compiled line capacity, pixels
+    parameter int MAX_ROWS = ldc_config_pkg::MAX_LINE_ROWS,  // line-buffer capacity, rows
+    parameter int PIXEL_BITS = 8,  // bits per sample
+    parameter int CHANNELS = 1,  // samples per pixel (UG934 order)
+    parameter int COORD_FRAC = ldc_config_pkg::DEFAULT_COORD_FRAC,  // F
+    parameter int WEIGHT_BITS = ldc_config_pkg::DEFAULT_WEIGHT_BITS,  // B
+    parameter int MODE = 0,  // 0 lut (1 poly, 2 radial, 3 mesh: not in RTL yet)
+    parameter int LUT_FIFO_DEPTH = 16,  // LUT prefetch FIFO, words
+    parameter int OUT_FIFO_DEPTH = 8,  // output FIFO, beats (>= 5 for II = 1)
+    parameter int FRAME_FIFO_DEPTH = 2,  // frame descriptors in flight
+    // Derived (do not override).
+    parameter int PAD_BITS = (PIXEL_BITS + 7) / 8 * 8,
+    parameter int TDATA_BITS = CHANNELS * PAD_BITS,
+    parameter int LUT_BITS = 2 * (ldc_config_pkg::LUT_COORD_INT_BITS + COORD_FRAC)
+) (
+    input logic ap_clk,
+    input logic ap_rst_n,
+
+    input  logic                  s_axis_video_tvalid,
+    output logic                  s_axis_video_tready,
+    input  logic [TDATA_BITS-1:0] s_axis_video_tdata,
+    input  logic                  s_axis_video_tuser,
+    input  logic                  s_axis_video_tlast,
+
+    input  logic                s_axis_lut_tvalid,
+    output logic                s_axis_lut_tready,
+    input  logic [LUT_BITS-1:0] s_axis_lut_tdata,
+
+    /* verilator lint_off UNUSEDSIGNAL */
+    input  logic        s_axis_mesh_tvalid,
+    output logic        s_axis_mesh_tready,
+    input  logic [35:0] s_axis_mesh_tdata,
+    /* verilator lint_on UNUSEDSIGNAL */
+
+    output logic                  m_axis_video_tvalid,
+    input  logic                  m_axis_video_tready,
+    output logic [TDATA_BITS-1:0] m_axis_video_tdata,
+    output logic                  m_axis_video_tuser,
+    output logic                  m_axis_video_tlast,
+
+    input  logic        s_axi_ctrl_awvalid,
+    output logic        s_axi_ctrl_awready,
+    input  logic [15:0] s_axi_ctrl_awaddr,
+    input  logic        s_axi_ctrl_wvalid,
+    output logic        s_axi_ctrl_wready,
+    input  logic [31:0] s_axi_ctrl_wdata,
+    input  logic [ 3:0] s_axi_ctrl_wstrb,
+    output logic        s_axi_ctrl_bvalid,
+    input  logic        s_axi_ctrl_bready,
+    output logic [ 1:0] s_axi_ctrl_bresp,
+    input  logic        s_axi_ctrl_arvalid,
+    output logic        s_axi_ctrl_arready,
+    input  logic [15:0] s_axi_ctrl_araddr,
+    output logic        s_axi_ctrl_rvalid,
+    input  logic        s_axi_ctrl_rready,
+    output logic [31:0] s_axi_ctrl_rdata,
+    output logic [ 1:0] s_axi_ctrl_rresp
+);
+  // ---- widths ---------------------------------------------------------------------------------
+  localparam int MAX_HEIGHT = ldc_config_pkg::MAX_HEIGHT;
+  localparam int DW = ldc_config_pkg::DIM_BITS;  // size registers
+  localparam int RB = ldc_config_pkg::ROWS_BITS;  // LINE_ROWS register
+  localparam int CI = ldc_config_pkg::LUT_COORD_INT_BITS;
+  localparam int CB = CI + COORD_FRAC;  // one coordinate
+  localparam int WORD = CHANNELS * PIXEL_BITS;  // packed pixel, line-buffer word
+  localparam int HALF_ROWS = (MAX_ROWS + 1) / 2;
+  localparam int HALF_COLS = (MAX_WIDTH + 1) / 2;
+  localparam int BANK_DEPTH = HALF_ROWS * HALF_COLS;
+  localparam int BANK_AW = $clog2(BANK_DEPTH);
+  localparam int MOD2H = 2 * HALF_ROWS;  // absolute rows mod this give parity and slot
+  localparam int TM_W = $clog2(MOD2H + 1);
+  localparam int FD = FRAME_FIFO_DEPTH;
+  localparam int FD_W = (FD > 1) ? $clog2(FD) : 1;
+  localparam int FC_W = $clog2(FD + 1);
+  localparam int LF_W = (LUT_FIFO_DEPTH > 1) ? $clog2(LUT_FIFO_DEPTH) : 1;
+  localparam int LC_W = $clog2(LUT_FIFO_DEPTH + 1);
+  localparam int OF_W = (OUT_FIFO_DEPTH > 1) ? $clog2(OUT_FIFO_DEPTH) : 1;
+  localparam int OC_W = $clog2(OUT_FIFO_DEPTH + 1);
+  localparam int PW = 14;  // signed tap positions (-2^(CI-1) .. MAX + 1)
+  localparam int HW = PIXEL_BITS + WEIGHT_BITS;  // UQ{P}.{B}
+  localparam int VW = PIXEL_BITS + 2 * WEIGHT_BITS + 1;  // UQ{P}.{2B} + rounding carry
+  localparam int WB = WEIGHT_BITS + 1;  // UQ1.B
+  localparam int OB = TDATA_BITS + 3 + 4;
+  localparam logic [WB-1:0] ONE_W = WB'(1 << WEIGHT_BITS);  // 1.0 in UQ1.B  // output FIFO entry: data, user, last, eof, id
+
+  localparam logic [2:0] S_WAIT_SOF = 3'd0, S_ROW = 3'd1, S_PAD = 3'd2, S_GAP = 3'd3,
+                         S_FILL_GAP = 3'd4, S_FILL_ROW = 3'd5, S_DROP_EOL = 3'd6,
+                         S_DROP_FRAME = 3'd7;
+  localparam logic [31:0] ST_SCHED = 32'(ldc_config_pkg::STATUS_SCHEDULE_VIOLATION);
+  localparam logic [31:0] ST_OUTSIDE = 32'(ldc_config_pkg::STATUS_OUTSIDE);
+  localparam logic [31:0] ST_PARTIAL = 32'(ldc_config_pkg::STATUS_PARTIAL_BORDER);
+  localparam logic [31:0] ST_SOF_MISSING = 32'(ldc_config_pkg::STATUS_SOF_MISSING);
+  localparam logic [31:0] ST_SOF_UNEXPECTED = 32'(ldc_config_pkg::STATUS_SOF_UNEXPECTED);
+  localparam logic [31:0] ST_EOL_EARLY = 32'(ldc_config_pkg::STATUS_EOL_EARLY);
+  localparam logic [31:0] ST_EOL_MISSING = 32'(ldc_config_pkg::STATUS_EOL_MISSING);
+  localparam logic [31:0] ST_CONFIG_ERROR = 32'(ldc_config_pkg::STATUS_CONFIG_ERROR);
+  localparam logic [31:0] ST_LINES_MISSING = 32'h100;  // rtl::kStatusLinesMissing
+  localparam logic [31:0] ST_LINES_EXTRA = 32'h200;  // rtl::kStatusLinesExtra
+  localparam logic [31:0] ST_INPUT_STALLED = 32'h400;  // rtl::kStatusInputStalled
+  localparam logic [31:0] DIM_MASK = 32'((64'd1 << DW) - 1);
+  localparam logic [31:0] ROWS_MASK = 32'((64'd1 << RB) - 1);
+  localparam logic [31:0] WORD_MASK = (WORD >= 32) ? 32'hFFFF_FFFF : 32'((64'd1 << WORD) - 1);
+
+  generate
+    if (MODE != 0) begin : g_mode
+      // Only the LUT core exists in RTL: elaboration stops here for the generator modes.
+      ldc_generator_mode_not_implemented_in_rtl u_missing ();
+    end
+  endgenerate
+
+  function automatic logic [31:0] sat_add(input logic [31:0] v, input logic [2:0] inc);
+    logic [32:0] s;
+    s = {1'b0, v} + 33'(inc);
+    return s[32] ? 32'hFFFF_FFFF : s[31:0];
+  endfunction
+
+  function automatic logic [WORD-1:0] unpack(input logic [TDATA_BITS-1:0] d);
+    logic [WORD-1:0] w;
+    w = '0;
+    for (int c = 0; c < CHANNELS; c++) w[c*PIXEL_BITS+:PIXEL_BITS] = d[c*PAD_BITS+:PIXEL_BITS];
+    return w;
+  endfunction
+
+  function automatic logic [TDATA_BITS-1:0] pack(input logic [WORD-1:0] w);
+    logic [TDATA_BITS-1:0] d;
+    d = '0;
+    for (int c = 0; c < CHANNELS; c++) d[c*PAD_BITS+:PIXEL_BITS] = w[c*PIXEL_BITS+:PIXEL_BITS];
+    return d;
+  endfunction
+
+  // UQ1.B weight of the second tap: the UQ0.F fraction rounded half up to B bits.
+  function automatic logic [WB-1:0] weight_of(input logic [COORD_FRAC-1:0] f);
+    logic [COORD_FRAC:0] r;
+    if (WEIGHT_BITS == COORD_FRAC) begin
+      r = {1'b0, f};
+    end else begin
+      r = ({1'b0, f} + (COORD_FRAC + 1)'((1 << (COORD_FRAC - WEIGHT_BITS)) >> 1)) >>
+          (COORD_FRAC - WEIGHT_BITS);
+    end
+    return WB'(r);
+  endfunction
+
+  function automatic logic signed [PW-1:0] floor_of(input logic [CB-1:0] raw);
+    logic signed [CB-1:0] s;
+    s = $signed(raw);
+    return PW'(s >>> COORD_FRAC);
+  endfunction
+
+  // ---- registers ------------------------------------------------------------------------------
+  // Register file: shadow and active configuration.
+  logic [DW-1:0] sh_in_w, sh_in_h, sh_out_w, sh_out_h, sh_lat;
+  logic [RB-1:0] sh_rows;
+  logic [WORD-1:0] sh_border;
+  logic [DW-1:0] ac_in_w, ac_in_h, ac_out_w, ac_out_h, ac_lat;
+  logic [RB-1:0] ac_rows;
+  logic [WORD-1:0] ac_border;
+  logic enable, commit_pending;
+  logic [11:0] flags;
+  logic aw_full, w_full, b_valid, r_valid;
+  logic [15:0] aw_addr;
+  logic [31:0] w_data, r_data;
+  logic [3:0] w_strb;
+  logic [1:0] b_resp, r_resp;
+  // Counters (saturating) and evidence registers.
+  logic [31:0] c_sched, c_outside, c_partial, c_stream_err, c_in_pixels, c_out_pixels, c_cycles;
+  logic [31:0] c_dropped, c_frames_in, c_frames_out, c_reads_early, c_reads_late, c_in_stall;
+  logic [31:0] latency_last;
+  logic [RB:0] line_rows_hwm;
+  logic [LC_W-1:0] lut_hwm;
+  logic [OC_W-1:0] out_hwm;
+  logic [FC_W-1:0] frame_hwm;
+  // Row periods.
+  logic [31:0] t_abs;  // absolute row period (mod 2^32; only differences are used)
+  logic [TM_W-1:0] t_mod;  // t_abs mod MOD2H
+  logic [31:0] since_period, p_meas, last_sol_cycle, cycle;
+  logic last_start_real;
+  // Input side.
+  logic [2:0] in_state;
+  logic in_frame_open;
+  logic [DW-1:0] in_w, in_h;
+  logic [WORD-1:0] in_border;
+  logic [31:0] in_base;
+  logic [DW-1:0] in_row, in_col;
+  logic w_rp;
+  logic [TM_W-1:0] w_amod;  // (absolute row of the open line) mod MOD2H
+  logic fill_rest, drop_eol, hold_valid, drop_run, last_frame_valid;
+  logic [TDATA_BITS-1:0] hold_data;
+  logic hold_user, hold_last;
+  logic [3:0] next_id;
+  logic [31:0] sof_cycle[16];
+  // Frame descriptor FIFO.
+  logic [DW-1:0] fr_in_w[FD], fr_in_h[FD], fr_out_w[FD], fr_out_h[FD], fr_lat[FD];
+  logic [RB-1:0] fr_rows[FD];
+  logic [WORD-1:0] fr_border[FD];
+  logic [31:0] fr_base[FD];
+  logic [3:0] fr_id[FD];
+  logic [FD_W-1:0] fr_head;
+  logic [FC_W-1:0] fr_count, fetch_off;
+  logic [DW-1:0] fetch_u, fetch_v, iss_u, iss_v;
+  // LUT FIFO and output FIFO (small: registers / distributed RAM).
+  logic [LUT_BITS-1:0] lut_mem[LUT_FIFO_DEPTH];
+  logic [LF_W-1:0] lut_head;
+  logic [LC_W-1:0] lut_count;
+  logic [OB-1:0] out_mem[OUT_FIFO_DEPTH];
+  logic [OF_W-1:0] out_head;
+  logic [OC_W-1:0] out_count;
+  // Pipeline.
+  logic s0_valid;
+  logic [LUT_BITS-1:0] s0_word;
+  logic [DW-1:0] s0_u, s0_v;
+  logic [FD_W-1:0] s0_frame;
+  logic s1_valid;
+  logic [FD_W-1:0] s1_frame;
+  logic [DW-1:0] s1_u, s1_v;
+  logic [31:0] s1_due;
+  logic signed [PW-1:0] s1_x0, s1_y0;
+  logic [WB-1:0] s1_ax, s1_ay;
+  logic [3:0] s1_inside;  // bit 2*dy+dx
+  logic s2_valid;
+  logic [3:0] s2_use;  // tap (dy, dx) comes from its bank (else the border)
+  logic s2_prow, s2_pcol;  // parity of the first tap row (absolute) and column
+  logic [WB-1:0] s2_ax, s2_ay;
+  logic s2_border_out;
+  logic [WORD-1:0] s2_border;
+  logic s2_user, s2_last, s2_eof;
+  logic [3:0] s2_id;
+  logic s3_valid;
+  logic [HW-1:0] s3_top[CHANNELS], s3_bot[CHANNELS];
+  logic [WB-1:0] s3_ay;
+  logic s3_border_out;
+  logic [WORD-1:0] s3_border;
+  logic s3_user, s3_last, s3_eof;
+  logic [3:0] s3_id;
+  logic s4_valid;
+  logic [OB-1:0] s4_beat;
+  // Line-buffer ports.
+  logic bank_we[4], bank_re[4];
+  logic [BANK_AW-1:0] bank_waddr, bank_raddr[4];
+  logic [WORD-1:0] bank_wdata, bank_q[4];
+
+  // ---- next state -----------------------------------------------------------------------------
+  logic [DW-1:0] sh_in_w_d, sh_in_h_d, sh_out_w_d, sh_out_h_d, sh_lat_d;
+  logic [RB-1:0] sh_rows_d;
+  logic [WORD-1:0] sh_border_d;
+  logic [DW-1:0] ac_in_w_d, ac_in_h_d, ac_out_w_d, ac_out_h_d, ac_lat_d;
+  logic [RB-1:0] ac_rows_d;
+  logic [WORD-1:0] ac_border_d;
+  logic enable_d, commit_pending_d;
+  logic [31:0] flags_d;
+  logic aw_full_d, w_full_d, b_valid_d, r_valid_d;
+  logic [15:0] aw_addr_d;
+  logic [31:0] w_data_d, r_data_d;
+  logic [3:0] w_strb_d;
+  logic [1:0] b_resp_d, r_resp_d;
+  logic [31:0] c_sched_d, c_outside_d, c_partial_d, c_stream_err_d, c_in_pixels_d;
+  logic [31:0] c_out_pixels_d, c_cycles_d, c_dropped_d, c_frames_in_d, c_frames_out_d;
+  logic [31:0] c_reads_early_d, c_reads_late_d, c_in_stall_d, latency_last_d;
+  logic [RB:0] line_rows_hwm_d;
+  logic [LC_W-1:0] lut_hwm_d;
+  logic [OC_W-1:0] out_hwm_d;
+  logic [FC_W-1:0] frame_hwm_d;
+  logic [31:0] t_abs_d, since_period_d, p_meas_d, last_sol_cycle_d;
+  logic [TM_W-1:0] t_mod_d, t_mod_inc;
+  logic last_start_real_d;
+  logic [2:0] in_state_d;
+  logic in_frame_open_d;
+  logic [DW-1:0] in_w_d, in_h_d, in_row_d, in_col_d;
+  logic [WORD-1:0] in_border_d;
+  logic [31:0] in_base_d;
+  logic w_rp_d;
+  logic [TM_W-1:0] w_amod_d;
+  logic fill_rest_d, drop_eol_d, hold_valid_d, drop_run_d, last_frame_valid_d;
+  logic [TDATA_BITS-1:0] hold_data_d;
+  logic hold_user_d, hold_last_d;
+  logic [3:0] next_id_d;
+  logic sof_we;
+  logic [FD_W-1:0] fr_head_d;
+  logic [FC_W-1:0] fr_count_d, fetch_off_d;
+  logic [DW-1:0] fetch_u_d, fetch_v_d, iss_u_d, iss_v_d;
+  logic fr_push;
+  logic [FD_W-1:0] fr_tail;
+  logic [LF_W-1:0] lut_head_d, lut_tail;
+  logic [LC_W-1:0] lut_count_d;
+  logic lut_push;
+  logic [OF_W-1:0] out_head_d, out_tail;
+  logic [OC_W-1:0] out_count_d;
+  logic out_push;
+  logic s0_valid_d;
+  logic [LUT_BITS-1:0] s0_word_d;
+  logic [DW-1:0] s0_u_d, s0_v_d;
+  logic [FD_W-1:0] s0_frame_d;
+  logic s1_valid_d;
+  logic [FD_W-1:0] s1_frame_d;
+  logic [DW-1:0] s1_u_d, s1_v_d;
+  logic [31:0] s1_due_d;
+  logic signed [PW-1:0] s1_x0_d, s1_y0_d;
+  logic [WB-1:0] s1_ax_d, s1_ay_d;
+  logic [3:0] s1_inside_d;
+  logic s2_valid_d;
+  logic [3:0] s2_use_d;
+  logic s2_prow_d, s2_pcol_d;
+  logic [WB-1:0] s2_ax_d, s2_ay_d;
+  logic s2_border_out_d;
+  logic [WORD-1:0] s2_border_d;
+  logic s2_user_d, s2_last_d, s2_eof_d;
+  logic [3:0] s2_id_d;
+  logic [HW-1:0] s3_top_d[CHANNELS], s3_bot_d[CHANNELS];
+  logic [OB-1:0] s4_beat_d;
+
+  // Temporaries of the next-state logic.
+  logic in_acc, lut_acc, out_acc, rows_pending, frame_was_open, sol, can_row;
+  logic [31:0] wmask, rdv;
+  logic [1:0] rresp_v;
+  logic [15:0] addr;
+  logic b_go, b_from_hold, b_user, b_last, do_pixel, do_border, do_finish, do_start_frame;
+  logic do_start_row, start_real;
+  logic [TDATA_BITS-1:0] b_data;
+  logic [DW-1:0] start_row_n, wcol;
+  logic [WORD-1:0] wval;
+  logic wr;
+  logic cfg_ok, credit, issue_now, late;
+  logic [31:0] t_next;
+  logic [TM_W-1:0] t_next_mod;
+  logic [FD_W-1:0] hf, sf;
+  logic [31:0] head_due;
+  logic signed [32:0] row_dist[2];
+  logic readable[2];
+  logic [1:0] row_taps[2];
+  logic [TM_W-1:0] amod[2];
+  logic [2:0] n_early, n_late;
+  logic [RB:0] depth;
+  logic [2:0] n_inside;
+  logic bdy, bdx;
+  logic [1:0] bidx;
+  logic signed [PW-1:0] tap_col;
+  logic [DW-1:0] tap_col_half;
+  logic [CB-1:0] xr, yr;
+  logic signed [PW-1:0] fx0, fy0;
+  logic rw0, rw1, cl0, cl1;
+  logic [WORD-1:0] tap[4];
+  logic [VW-1:0] vsum;
+  logic [WORD-1:0] px;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [OB-1:0] front_beat;  // only user, eof and id are read here
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [TDATA_BITS-1:0] s4_data;
+  logic [LC_W:0] lut_sum;
+  logic [WB-1:0] inv_ax, inv_ay;  // UQ1.B: 1 - w
+  logic [OC_W:0] out_sum;
+
+  // Frames ring index helpers.
+  function automatic logic [FD_W-1:0] ring(input logic [FD_W-1:0] h, input logic [FC_W-1:0] off);
+    logic [FC_W+FD_W:0] s;
+    s = (FC_W + FD_W + 1)'(h) + (FC_W + FD_W + 1)'(off);
+    if (s >= (FC_W + FD_W + 1)'(FD)) s = s - (FC_W + FD_W + 1)'(FD);
+    return FD_W'(s);
+  endfunction
+
+  always_comb begin
+    // ---- defaults: hold every register ----
+    sh_in_w_d = sh_in_w;
+    sh_in_h_d = sh_in_h;
+    sh_out_w_d = sh_out_w;
+    sh_out_h_d = sh_out_h;
+    sh_rows_d = sh_rows;
+    sh_lat_d = sh_lat;
+    sh_border_d = sh_border;
+    ac_in_w_d = ac_in_w;
+    ac_in_h_d = ac_in_h;
+    ac_out_w_d = ac_out_w;
+    ac_out_h_d = ac_out_h;
+    ac_rows_d = ac_rows;
+    ac_lat_d = ac_lat;
+    ac_border_d = ac_border;
+    enable_d = enable;
+    commit_pending_d = commit_pending;
+    flags_d = {20'd0, flags};
+    aw_full_d = aw_full;
+    w_full_d = w_full;
+    b_valid_d = b_valid;
+    r_valid_d = r_valid;
+    aw_addr_d = aw_addr;
+    w_data_d = w_data;
+    w_strb_d = w_strb;
+    r_data_d = r_data;
+    b_resp_d = b_resp;
+    r_resp_d = r_resp;
+    c_sched_d = c_sched;
+    c_outside_d = c_outside;
+    c_partial_d = c_partial;
+    c_stream_err_d = c_stream_err;
+    c_in_pixels_d = c_in_pixels;
+    c_out_pixels_d = c_out_pixels;
+    c_cycles_d = c_cycles;
+    c_dropped_d = c_dropped;
+    c_frames_in_d = c_frames_in;
+    c_frames_out_d = c_frames_out;
+    c_reads_early_d = c_reads_early;
+    c_reads_late_d = c_reads_late;
+    c_in_stall_d = c_in_stall;
+    latency_last_d = latency_last;
+    line_rows_hwm_d = line_rows_hwm;
+    lut_hwm_d = lut_hwm;
+    out_hwm_d = out_hwm;
+    frame_hwm_d = frame_hwm;
+    since_period_d = since_period;
+    p_meas_d = p_meas;
+    last_sol_cycle_d = last_sol_cycle;
+    last_start_real_d = last_start_real;
+    in_state_d = in_state;
+    in_frame_open_d = in_frame_open;
+    in_w_d = in_w;
+    in_h_d = in_h;
+    in_border_d = in_border;
+    in_base_d = in_base;
+    in_row_d = in_row;
+    in_col_d = in_col;
+    w_rp_d = w_rp;
+    w_amod_d = w_amod;
+    fill_rest_d = fill_rest;
+    drop_eol_d = drop_eol;
+    hold_valid_d = hold_valid;
+    hold_data_d = hold_data;
+    hold_user_d = hold_user;
+    hold_last_d = hold_last;
+    drop_run_d = drop_run;
+    last_frame_valid_d = last_frame_valid;
+    next_id_d = next_id;
+    sof_we = 1'b0;
+    fr_head_d = fr_head;
+    fr_count_d = fr_count;
+    fetch_off_d = fetch_off;
+    fetch_u_d = fetch_u;
+    fetch_v_d = fetch_v;
+    iss_u_d = iss_u;
+    iss_v_d = iss_v;
+    fr_push = 1'b0;
+    fr_tail = ring(fr_head, fr_count);
+    lut_head_d = lut_head;
+    lut_count_d = lut_count;
+    lut_sum = (LC_W + 1)'(lut_head) + (LC_W + 1)'(lut_count);
+    lut_tail = LF_W'((lut_sum >= (LC_W + 1)'(LUT_FIFO_DEPTH)) ?
+                         lut_sum - (LC_W + 1)'(LUT_FIFO_DEPTH) : lut_sum);
+    lut_push = 1'b0;
+    out_head_d = out_head;
+    out_count_d = out_count;
+    out_sum = (OC_W + 1)'(out_head) + (OC_W + 1)'(out_count);
+    out_tail = OF_W'((out_sum >= (OC_W + 1)'(OUT_FIFO_DEPTH)) ?
+                         out_sum - (OC_W + 1)'(OUT_FIFO_DEPTH) : out_sum);
+    out_push = 1'b0;
+    s0_valid_d = s0_valid;
+    s0_word_d = s0_word;
+    s0_u_d = s0_u;
+    s0_v_d = s0_v;
+    s0_frame_d = s0_frame;
+    s1_valid_d = s1_valid;
+    s1_frame_d = s1_frame;
+    s1_u_d = s1_u;
+    s1_v_d = s1_v;
+    s1_due_d = s1_due;
+    s1_x0_d = s1_x0;
+    s1_y0_d = s1_y0;
+    s1_ax_d = s1_ax;
+    s1_ay_d = s1_ay;
+    s1_inside_d = s1_inside;
+    s2_valid_d = 1'b0;
+    s2_use_d = s2_use;
+    s2_prow_d = s2_prow;
+    s2_pcol_d = s2_pcol;
+    s2_ax_d = s2_ax;
+    s2_ay_d = s2_ay;
+    s2_border_out_d = s2_border_out;
+    s2_border_d = s2_border;
+    s2_user_d = s2_user;
+    s2_last_d = s2_last;
+    s2_eof_d = s2_eof;
+    s2_id_d = s2_id;
+    for (int c = 0; c < CHANNELS; c++) begin
+      s3_top_d[c] = s3_top[c];
+      s3_bot_d[c] = s3_bot[c];
+    end
+    s4_beat_d = s4_beat;
+    for (int k = 0; k < 4; k++) begin
+      bank_re[k] = 1'b0;
+      bank_raddr[k] = '0;
+    end
+    wmask = '0;
+    rdv = '0;
+    rresp_v = 2'd0;
+    addr = '0;
+    b_go = 1'b0;
+    b_from_hold = 1'b0;
+    b_user = 1'b0;
+    b_last = 1'b0;
+    b_data = '0;
+    do_pixel = 1'b0;
+    do_border = 1'b0;
+    do_finish = 1'b0;
+    do_start_frame = 1'b0;
+    do_start_row = 1'b0;
+    start_real = 1'b0;
+    start_row_n = '0;
+    wcol = '0;
+    wval = '0;
+    wr = 1'b0;
+    sol = 1'b0;
+    cfg_ok = 1'b0;
+    late = 1'b0;
+    n_early = '0;
+    n_late = '0;
+    depth = '0;
+    n_inside = '0;
+    bdy = 1'b0;
+    bdx = 1'b0;
+    bidx = '0;
+    tap_col = '0;
+    tap_col_half = '0;
+    xr = '0;
+    yr = '0;
+    fx0 = '0;
+    fy0 = '0;
+    rw0 = 1'b0;
+    rw1 = 1'b0;
+    cl0 = 1'b0;
+    cl1 = 1'b0;
+    vsum = '0;
+    px = '0;
+    s4_data = '0;
+    for (int d = 0; d < 2; d++) begin
+      row_dist[d] = '0;
+      readable[d] = 1'b0;
+      row_taps[d] = '0;
+      amod[d] = '0;
+    end
+
+    in_acc = s_axis_video_tvalid && s_axis_video_tready;
+    lut_acc = s_axis_lut_tvalid && s_axis_lut_tready;
+    out_acc = m_axis_video_tvalid && m_axis_video_tready;
+    hf = fr_head;
+    head_due = fr_base[hf] + 32'(iss_v) + 32'(fr_lat[hf]);
+
+    // ---- observe ports ----
+    if (s_axis_video_tvalid && !s_axis_video_tready) c_in_stall_d = sat_add(c_in_stall_d, 3'd1);
+
+    // ---- AXI4-Lite ----
+    if (s_axi_ctrl_bvalid && s_axi_ctrl_bready) b_valid_d = 1'b0;
+    if (s_axi_ctrl_rvalid && s_axi_ctrl_rready) r_valid_d = 1'b0;
+    if (s_axi_ctrl_awvalid && s_axi_ctrl_awready) begin
+      aw_full_d = 1'b1;
+      aw_addr_d = s_axi_ctrl_awaddr;
+    end
+    if (s_axi_ctrl_wvalid && s_axi_ctrl_wready) begin
+      w_full_d = 1'b1;
+      w_data_d = s_axi_ctrl_wdata;
+      w_strb_d = s_axi_ctrl_wstrb;
+    end
+    if (aw_full_d && w_full_d && !b_valid_d) begin
+      b_valid_d = 1'b1;
+      aw_full_d = 1'b0;
+      w_full_d = 1'b0;
+      b_resp_d = 2'd2;
+      for (int b = 0; b < 4; b++) if (w_strb_d[b]) wmask[b*8+:8] = 8'hFF;
+      if (aw_addr_d[1:0] == 2'b00) begin
+        b_resp_d = 2'd0;
+        case (aw_addr_d)
+          16'h020: sh_in_w_d = DW'(((32'(sh_in_w) & ~wmask) | (w_data_d & wmask)) & DIM_MASK);
+          16'h024: sh_in_h_d = DW'(((32'(sh_in_h) & ~wmask) | (w_data_d & wmask)) & DIM_MASK);
+          16'h028: sh_out_w_d = DW'(((32'(sh_out_w) & ~wmask) | (w_data_d & wmask)) & DIM_MASK);
+          16'h02C: sh_out_h_d = DW'(((32'(sh_out_h) & ~wmask) | (w_data_d & wmask)) & DIM_MASK);
+          16'h030: sh_rows_d = RB'(((32'(sh_rows) & ~wmask) | (w_data_d & wmask)) & ROWS_MASK);
+          16'h034: sh_lat_d = DW'(((32'(sh_lat) & ~wmask) | (w_data_d & wmask)) & DIM_MASK);
+          16'h038:
+          sh_border_d = WORD'(((32'(sh_border) & ~wmask) | (w_data_d & wmask)) & WORD_MASK);
+          16'h000: begin
+            if (wmask[7:0] != 8'd0) begin
+              enable_d = w_data_d[0];
+              if (w_data_d[1]) commit_pending_d = 1'b1;
+              if (w_data_d[2]) begin
+                // CLEAR: counters and high-water marks.
+                c_sched_d = '0;
+                c_outside_d = '0;
+                c_partial_d = '0;
+                c_stream_err_d = '0;
+                c_in_pixels_d = '0;
+                c_out_pixels_d = '0;
+                c_cycles_d = '0;
+                c_dropped_d = '0;
+                c_frames_in_d = '0;
+                c_frames_out_d = '0;
+                c_reads_early_d = '0;
+                c_reads_late_d = '0;
+                c_in_stall_d = '0;
+                latency_last_d = '0;
+                line_rows_hwm_d = '0;
+                lut_hwm_d = lut_count;
+                out_hwm_d = out_count;
+                frame_hwm_d = fr_count;
+              end
+            end
+          end
+          16'h004: flags_d = flags_d & ~(w_data_d & wmask);
+          default: b_resp_d = 2'd2;
+        endcase
+      end
+    end
+    if (s_axi_ctrl_arvalid && s_axi_ctrl_arready) begin
+      addr = s_axi_ctrl_araddr;
+      rresp_v = 2'd0;
+      case (addr)
+        16'h000: rdv = {30'd0, commit_pending_d, enable_d};
+        16'h004: rdv = flags_d;
+        16'h008: rdv = 32'(MAX_WIDTH);
+        16'h00C: rdv = 32'(MAX_HEIGHT);
+        16'h010: rdv = 32'(MAX_ROWS);
+        16'h014: rdv = 32'(PIXEL_BITS) | (32'(CHANNELS) << 8);
+        16'h018: rdv = 32'(COORD_FRAC) | (32'(WEIGHT_BITS) << 8) | (32'(CB) << 16);
+        16'h020: rdv = 32'(sh_in_w_d);
+        16'h024: rdv = 32'(sh_in_h_d);
+        16'h028: rdv = 32'(sh_out_w_d);
+        16'h02C: rdv = 32'(sh_out_h_d);
+        16'h030: rdv = 32'(sh_rows_d);
+        16'h034: rdv = 32'(sh_lat_d);
+        16'h038: rdv = 32'(sh_border_d);
+        16'h040: rdv = 32'(ac_in_w_d);
+        16'h044: rdv = 32'(ac_in_h_d);
+        16'h048: rdv = 32'(ac_out_w_d);
+        16'h04C: rdv = 32'(ac_out_h_d);
+        16'h050: rdv = 32'(ac_rows_d);
+        16'h054: rdv = 32'(ac_lat_d);
+        16'h058: rdv = 32'(ac_border_d);
+        16'h080: rdv = c_sched_d;
+        16'h084: rdv = c_outside_d;
+        16'h088: rdv = c_partial_d;
+        16'h08C: rdv = c_stream_err_d;
+        16'h090: rdv = c_in_pixels_d;
+        16'h094: rdv = c_out_pixels_d;
+        16'h098: rdv = c_cycles_d;
+        16'h09C: rdv = c_dropped_d;
+        16'h0A0: rdv = c_frames_in_d;
+        16'h0A4: rdv = c_frames_out_d;
+        16'h0A8: rdv = c_reads_early_d;
+        16'h0AC: rdv = c_reads_late_d;
+        16'h0B0: rdv = c_in_stall_d;
+        16'h0B4, 16'h0B8, 16'h0BC, 16'h0D8, 16'h0DC: rdv = '0;  // mesh / generator: none
+        16'h0C0: rdv = latency_last_d;
+        16'h0C4: rdv = p_meas_d;
+        16'h0C8: rdv = 32'(line_rows_hwm_d);
+        16'h0CC: rdv = 32'(lut_hwm_d);
+        16'h0D0: rdv = 32'(out_hwm_d);
+        16'h0D4: rdv = 32'(frame_hwm_d);
+        default: rresp_v = 2'd2;
+      endcase
+      r_data_d = rdv;
+      r_resp_d = rresp_v;
+      r_valid_d = 1'b1;
+    end
+
+    // ---- input side: framing ----
+    rows_pending = (fr_count != '0) && ($signed(head_due - t_abs) <= 0);
+    frame_was_open = in_frame_open;
+    can_row = !rows_pending;
+    t_mod_inc = (t_mod == TM_W'(MOD2H - 1)) ? '0 : t_mod + 1'b1;
+    case (in_state)
+      S_ROW:
+      if (in_acc) begin
+        if (s_axis_video_tuser) begin
+          // SOF inside a line: pad it, fill the missing rows, then start the held frame.
+          flags_d = flags_d | ST_SOF_UNEXPECTED |
+              ((32'(in_row) < 32'(in_h) - 1) ? ST_LINES_MISSING : 32'd0);
+          c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+          hold_valid_d = 1'b1;
+          hold_data_d = s_axis_video_tdata;
+          hold_user_d = s_axis_video_tuser;
+          hold_last_d = s_axis_video_tlast;
+          fill_rest_d = 1'b1;
+          in_state_d = S_PAD;
+        end else begin
+          do_pixel = 1'b1;
+          b_data = s_axis_video_tdata;
+          b_last = s_axis_video_tlast;
+        end
+      end
+      S_PAD: begin
+        do_border = 1'b1;
+        if (in_acc) begin
+          hold_valid_d = 1'b1;
+          hold_data_d = s_axis_video_tdata;
+          hold_user_d = s_axis_video_tuser;
+          hold_last_d = s_axis_video_tlast;
+        end
+      end
+      S_FILL_ROW: do_border = 1'b1;
+      S_FILL_GAP:
+      if (can_row) begin
+        do_start_row = 1'b1;
+        start_real = 1'b0;
+        start_row_n = in_row + 1'b1;
+        do_border = 1'b1;
+      end
+      S_GAP, S_WAIT_SOF, S_DROP_FRAME: begin
+        b_go = hold_valid || in_acc;
+        b_from_hold = hold_valid;
+        b_data = hold_valid ? hold_data : s_axis_video_tdata;
+        b_user = hold_valid ? hold_user : s_axis_video_tuser;
+        b_last = hold_valid ? hold_last : s_axis_video_tlast;
+      end
+      default: begin  // S_DROP_EOL
+        if (in_acc) begin
+          if (s_axis_video_tuser) begin
+            drop_eol_d = 1'b0;
+            if (in_frame_open) begin
+              flags_d = flags_d | ST_LINES_MISSING;
+              c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+              hold_valid_d = 1'b1;
+              hold_data_d = s_axis_video_tdata;
+              hold_user_d = s_axis_video_tuser;
+              hold_last_d = s_axis_video_tlast;
+              fill_rest_d = 1'b1;
+              in_state_d = S_FILL_GAP;
+            end else begin
+              // A SOF ends the drop: handled as a frame beat below.
+              in_state_d = S_WAIT_SOF;
+              b_go = 1'b1;
+              b_from_hold = 1'b0;
+              b_data = s_axis_video_tdata;
+              b_user = 1'b1;
+              b_last = s_axis_video_tlast;
+            end
+          end else begin
+            c_dropped_d = sat_add(c_dropped_d, 3'd1);
+            if (s_axis_video_tlast) begin
+              drop_eol_d = 1'b0;
+              in_state_d = in_frame_open ? S_GAP : S_WAIT_SOF;
+            end
+          end
+        end
+      end
+    endcase
+    // A beat at a line start (gap) or frame start (no frame open).
+    if (b_go && in_state_d == S_GAP) begin
+      if (b_user) begin
+        flags_d = flags_d | ST_LINES_MISSING;
+        c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+        if (!b_from_hold) begin
+          hold_valid_d = 1'b1;
+          hold_data_d = b_data;
+          hold_user_d = b_user;
+          hold_last_d = b_last;
+        end
+        fill_rest_d = 1'b1;
+        in_state_d = S_FILL_GAP;
+      end else if (!can_row) begin
+        if (!b_from_hold) begin
+          hold_valid_d = 1'b1;
+          hold_data_d = b_data;
+          hold_user_d = b_user;
+          hold_last_d = b_last;
+          flags_d = flags_d | ST_INPUT_STALLED;
+        end
+      end else begin
+        if (b_from_hold) hold_valid_d = 1'b0;
+        do_start_row = 1'b1;
+        start_real = 1'b1;
+        start_row_n = in_row + 1'b1;
+        do_pixel = 1'b1;
+      end
+    end else if (b_go) begin  // S_WAIT_SOF, S_DROP_FRAME
+      if (!b_user) begin
+        if (b_from_hold) hold_valid_d = 1'b0;
+        c_dropped_d = sat_add(c_dropped_d, 3'd1);
+        if (in_state_d == S_WAIT_SOF && !drop_run) begin
+          // Right after a frame's last line (within two line periods) they are extra lines,
+          // otherwise a frame without its SOF.
+          drop_run_d = 1'b1;
+          flags_d = flags_d | ((last_frame_valid &&
+                                 ({1'b0, cycle - last_sol_cycle} < {p_meas, 1'b0})) ?
+                                   ST_LINES_EXTRA : ST_SOF_MISSING);
+          c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+        end
+      end else if (!can_row || fr_count >= FC_W'(FD) || !enable) begin
+        if (!b_from_hold) begin
+          hold_valid_d = 1'b1;
+          hold_data_d = b_data;
+          hold_user_d = b_user;
+          hold_last_d = b_last;
+          flags_d = flags_d | ST_INPUT_STALLED;
+        end
+      end else begin
+        if (b_from_hold) hold_valid_d = 1'b0;
+        do_start_frame = 1'b1;
+      end
+    end
+    if (do_start_frame) begin
+      drop_run_d = 1'b0;
+      if (commit_pending_d) begin
+        ac_in_w_d = sh_in_w_d;
+        ac_in_h_d = sh_in_h_d;
+        ac_out_w_d = sh_out_w_d;
+        ac_out_h_d = sh_out_h_d;
+        ac_rows_d = sh_rows_d;
+        ac_lat_d = sh_lat_d;
+        ac_border_d = sh_border_d;
+        commit_pending_d = 1'b0;
+      end
+      cfg_ok = ac_in_w_d >= 2 && 32'(ac_in_w_d) <= 32'(MAX_WIDTH) && ac_in_h_d >= 2 &&
+          32'(ac_in_h_d) <= 32'(MAX_HEIGHT) && ac_out_w_d >= 1 &&
+          32'(ac_out_w_d) <= 32'(MAX_WIDTH) && ac_out_h_d >= 1 &&
+          32'(ac_out_h_d) <= 32'(MAX_HEIGHT) && ac_rows_d >= 2 &&
+          32'(ac_rows_d) <= 32'(MAX_ROWS) && 32'(ac_lat_d) <= 32'(MAX_HEIGHT);
+      if (!cfg_ok) begin
+        flags_d = flags_d | ST_CONFIG_ERROR;
+        c_dropped_d = sat_add(c_dropped_d, 3'd1);
+        in_state_d = S_DROP_FRAME;
+      end else begin
+        in_w_d = ac_in_w_d;
+        in_h_d = ac_in_h_d;
+        in_border_d = ac_border_d;
+        in_base_d = t_abs + 1;
+        if (p_meas == '0) p_meas_d = (ac_in_w_d > ac_out_w_d) ? 32'(ac_in_w_d) : 32'(ac_out_w_d);
+        fr_push = 1'b1;
+        sof_we = 1'b1;
+        next_id_d = next_id + 1'b1;
+        c_frames_in_d = sat_add(c_frames_in_d, 3'd1);
+        last_frame_valid_d = 1'b1;
+        in_frame_open_d = 1'b1;
+        fill_rest_d = 1'b0;
+        drop_eol_d = 1'b0;
+        do_start_row = 1'b1;
+        start_real = 1'b1;
+        start_row_n = '0;
+        do_pixel = 1'b1;
+      end
+    end
+    if (do_start_row) begin
+      sol = 1'b1;
+      in_row_d = start_row_n;
+      in_col_d = '0;
+      // The row starting now is absolute row t_abs + 1 (one row per period inside a frame).
+      w_amod_d = t_mod_inc;
+      w_rp_d = t_mod_inc[0];
+      if (start_real) begin
+        if (start_row_n != '0 && last_start_real) p_meas_d = cycle - last_sol_cycle;
+        last_sol_cycle_d = cycle;
+      end
+      last_start_real_d = start_real;
+      in_state_d = start_real ? S_ROW : S_FILL_ROW;
+    end
+    if (do_pixel) begin
+      wr = 1'b1;
+      wcol = in_col_d;
+      wval = unpack(b_data);
+      c_in_pixels_d = sat_add(c_in_pixels_d, 3'd1);
+      if (in_col_d == in_w_d - 1'b1) begin
+        if (!b_last) begin
+          flags_d = flags_d | ST_EOL_MISSING;
+          c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+          drop_eol_d = 1'b1;
+        end
+        do_finish = 1'b1;
+      end else if (b_last) begin
+        flags_d = flags_d | ST_EOL_EARLY;
+        c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+        in_col_d = in_col_d + 1'b1;
+        in_state_d = S_PAD;
+      end else begin
+        in_col_d = in_col_d + 1'b1;
+        in_state_d = S_ROW;
+      end
+    end
+    if (do_border) begin
+      wr = 1'b1;
+      wcol = in_col_d;
+      wval = in_border;
+      in_col_d = in_col_d + 1'b1;
+      if (in_col_d == in_w_d) do_finish = 1'b1;
+    end
+    if (do_finish) begin
+      if (in_row_d == in_h_d - 1'b1) begin
+        in_frame_open_d = 1'b0;
+        fill_rest_d = 1'b0;
+        in_state_d = drop_eol_d ? S_DROP_EOL : S_WAIT_SOF;
+      end else if (fill_rest_d) begin
+        in_state_d = S_FILL_GAP;
+      end else begin
+        in_state_d = drop_eol_d ? S_DROP_EOL : S_GAP;
+      end
+    end
+    // Blank period (vertical blanking or flush): one per measured line period.
+    if (!sol && !frame_was_open && p_meas_d != '0 && {1'b0, since_period} + 33'd1 >= {1'b0, p_meas_d} &&
+        !rows_pending)
+      sol = 1'b1;
+    t_next = t_abs + (sol ? 32'd1 : 32'd0);
+    t_next_mod = sol ? t_mod_inc : t_mod;
+
+    // ---- output side ----
+    credit = 32'(out_count) + 32'(s2_valid) + 32'(s3_valid) + 32'(s4_valid) <
+        32'(OUT_FIFO_DEPTH);
+    front_beat = out_mem[out_head];
+    if (out_acc) begin
+      c_out_pixels_d = sat_add(c_out_pixels_d, 3'd1);
+      if (front_beat[6]) latency_last_d = cycle - sof_cycle[front_beat[3:0]];  // user
+      if (front_beat[4]) c_frames_out_d = sat_add(c_frames_out_d, 3'd1);  // eof
+      out_head_d = (out_head == OF_W'(OUT_FIFO_DEPTH - 1)) ? '0 : out_head + 1'b1;
+      out_count_d = out_count_d - 1'b1;
+    end
+    if (s4_valid) begin
+      out_push = 1'b1;
+      out_count_d = out_count_d + 1'b1;
+      if (out_count_d > out_hwm_d) out_hwm_d = out_count_d;
+    end
+    // S3 -> S4: vertical pass and the one rounding.
+    inv_ay = ONE_W - s3_ay;
+    inv_ax = ONE_W - s2_ax;
+    if (s3_valid) begin
+      for (int c = 0; c < CHANNELS; c++) begin
+        vsum = VW'(s3_top[c]) * VW'(inv_ay) + VW'(s3_bot[c]) * VW'(s3_ay) +
+            VW'(1 << (2 * WEIGHT_BITS - 1));
+        px[c*PIXEL_BITS+:PIXEL_BITS] = PIXEL_BITS'(vsum >> (2 * WEIGHT_BITS));
+      end
+      s4_data = pack(s3_border_out ? s3_border : px);
+      s4_beat_d = {s4_data, s3_user, s3_last, s3_eof, s3_id};
+    end
+    // S2 -> S3: horizontal pass on the taps (bank outputs or the border).
+    if (s2_valid) begin
+      for (int k = 0; k < 4; k++) begin
+        // tap k = (dy, dx) = (k >> 1, k & 1) sits in bank (row parity, column parity).
+        bidx = {s2_prow ^ 1'(k >> 1), s2_pcol ^ 1'(k & 1)};
+        tap[k] = s2_use[k] ? bank_q[bidx] : s2_border;
+      end
+      for (int c = 0; c < CHANNELS; c++) begin
+        s3_top_d[c] = HW'(tap[0][c*PIXEL_BITS+:PIXEL_BITS]) * HW'(inv_ax) +
+            HW'(tap[1][c*PIXEL_BITS+:PIXEL_BITS]) * HW'(s2_ax);
+        s3_bot_d[c] = HW'(tap[2][c*PIXEL_BITS+:PIXEL_BITS]) * HW'(inv_ax) +
+            HW'(tap[3][c*PIXEL_BITS+:PIXEL_BITS]) * HW'(s2_ax);
+      end
+    end else begin
+      for (int k = 0; k < 4; k++) tap[k] = '0;
+    end
+    // S1 -> S2: issue the four bank reads once the window's row period has come.
+    sf = s1_frame;
+    issue_now = s1_valid && ($signed(s1_due - t_next) <= 0) && credit;
+    if (issue_now) begin
+      for (int d = 0; d < 2; d++) begin
+        // t - (base + y0 + dy), mod 2^32: the row window only needs small differences.
+        row_dist[d] = 33'($signed(t_next - fr_base[sf] - 32'(s1_y0) - 32'(d)));
+        row_taps[d] = s1_inside[2*d+:2];
+        readable[d] = row_dist[d] >= 1 && row_dist[d] <= $signed(33'(fr_rows[sf])) - 1;
+        if (row_taps[d] != 2'b00) begin
+          if (!readable[d]) begin
+            late = 1'b1;
+            if (row_dist[d] < 1) n_early = n_early + ((row_taps[d] == 2'b11) ? 3'd2 : 3'd1);
+            else n_late = n_late + ((row_taps[d] == 2'b11) ? 3'd2 : 3'd1);
+          end else if (row_dist[d][RB:0] + 1'b1 > depth) begin
+            depth = row_dist[d][RB:0] + 1'b1;
+          end
+        end
+        // Slot of the tap row from the current period: (t - dist) mod 2H, dist < 2H.
+        amod[d] = (33'(t_next_mod) >= row_dist[d]) ? TM_W'(33'(t_next_mod) - row_dist[d]) :
+            TM_W'(33'(t_next_mod) + 33'(MOD2H) - row_dist[d]);
+      end
+      n_inside = 3'(s1_inside[0]) + 3'(s1_inside[1]) + 3'(s1_inside[2]) + 3'(s1_inside[3]);
+      for (int k = 0; k < 4; k++) begin
+        // Bank k = (row parity, column parity) = (k >> 1, k & 1) serves tap (bdy, bdx).
+        bdy = (fr_base[sf][0] ^ s1_y0[0]) ^ 1'(k >> 1);
+        bdx = s1_x0[0] ^ 1'(k & 1);
+        tap_col = s1_x0 + PW'(bdx);
+        tap_col_half = DW'(tap_col >>> 1);
+        bank_re[k] = readable[bdy] && s1_inside[{bdy, bdx}];
+        bank_raddr[k] = BANK_AW'((32'(amod[bdy]) >> 1) * HALF_COLS + 32'(tap_col_half));
+      end
+      if (late) begin
+        flags_d = flags_d | ST_SCHED;
+        c_sched_d = sat_add(c_sched_d, 3'd1);
+      end else if (n_inside == 3'd0) begin
+        flags_d = flags_d | ST_OUTSIDE;
+        c_outside_d = sat_add(c_outside_d, 3'd1);
+      end else begin
+        if (n_inside != 3'd4) begin
+          flags_d = flags_d | ST_PARTIAL;
+          c_partial_d = sat_add(c_partial_d, 3'd1);
+        end
+        if (depth > line_rows_hwm_d) line_rows_hwm_d = depth;
+      end
+      c_reads_early_d = sat_add(c_reads_early_d, n_early);
+      c_reads_late_d = sat_add(c_reads_late_d, n_late);
+      s2_valid_d = 1'b1;
+      for (int k = 0; k < 4; k++) s2_use_d[k] = readable[k>>1] && s1_inside[k];
+      s2_prow_d = fr_base[sf][0] ^ s1_y0[0];
+      s2_pcol_d = s1_x0[0];
+      s2_ax_d = s1_ax;
+      s2_ay_d = s1_ay;
+      s2_border_out_d = late || n_inside == 3'd0;
+      s2_border_d = fr_border[sf];
+      s2_user_d = s1_u == '0 && s1_v == '0;
+      s2_last_d = s1_u == fr_out_w[sf] - 1'b1;
+      s2_eof_d = s2_last_d && s1_v == fr_out_h[sf] - 1'b1;
+      s2_id_d = fr_id[sf];
+      s1_valid_d = 1'b0;
+      if (iss_u + 1'b1 == fr_out_w[sf]) begin
+        iss_u_d = '0;
+        if (iss_v + 1'b1 == fr_out_h[sf]) begin
+          iss_v_d = '0;
+          fr_head_d = ring(fr_head, FC_W'(1));
+          fr_count_d = fr_count - 1'b1;
+          fetch_off_d = fetch_off - 1'b1;
+        end else begin
+          iss_v_d = iss_v + 1'b1;
+        end
+      end else begin
+        iss_u_d = iss_u + 1'b1;
+      end
+    end
+    // S0 -> S1: decode.
+    if (!s1_valid_d && s0_valid) begin
+      xr = s0_word[CB-1:0];
+      yr = s0_word[2*CB-1:CB];
+      fx0 = floor_of(xr);
+      fy0 = floor_of(yr);
+      s1_valid_d = 1'b1;
+      s1_frame_d = s0_frame;
+      s1_u_d = s0_u;
+      s1_v_d = s0_v;
+      s1_due_d = fr_base[s0_frame] + 32'(s0_v) + 32'(fr_lat[s0_frame]);
+      s1_x0_d = fx0;
+      s1_y0_d = fy0;
+      s1_ax_d = weight_of(xr[COORD_FRAC-1:0]);
+      s1_ay_d = weight_of(yr[COORD_FRAC-1:0]);
+      rw0 = fy0 >= 0 && fy0 < $signed({2'b00, fr_in_h[s0_frame]});
+      rw1 = fy0 + 1 >= 0 && fy0 + 1 < $signed({2'b00, fr_in_h[s0_frame]});
+      cl0 = fx0 >= 0 && fx0 < $signed({2'b00, fr_in_w[s0_frame]});
+      cl1 = fx0 + 1 >= 0 && fx0 + 1 < $signed({2'b00, fr_in_w[s0_frame]});
+      s1_inside_d = {rw1 & cl1, rw1 & cl0, rw0 & cl1, rw0 & cl0};
+      s0_valid_d = 1'b0;
+    end
+    // LUT FIFO -> S0, once the frame the word belongs to has started.
+    if (!s0_valid_d && lut_count != '0 && fetch_off_d < fr_count_d) begin
+      s0_valid_d = 1'b1;
+      s0_word_d = lut_mem[lut_head];
+      s0_u_d = fetch_u;
+      s0_v_d = fetch_v;
+      s0_frame_d = ring(fr_head_d, fetch_off_d);
+      lut_head_d = (lut_head == LF_W'(LUT_FIFO_DEPTH - 1)) ? '0 : lut_head + 1'b1;
+      lut_count_d = lut_count_d - 1'b1;
+      if (fetch_u + 1'b1 == fr_out_w[s0_frame_d]) begin
+        fetch_u_d = '0;
+        if (fetch_v + 1'b1 == fr_out_h[s0_frame_d]) begin
+          fetch_v_d = '0;
+          fetch_off_d = fetch_off_d + 1'b1;
+        end else begin
+          fetch_v_d = fetch_v + 1'b1;
+        end
+      end else begin
+        fetch_u_d = fetch_u + 1'b1;
+      end
+    end
+    // s_axis_lut -> LUT FIFO.
+    if (lut_acc) begin
+      lut_push = 1'b1;
+      lut_count_d = lut_count_d + 1'b1;
+      if (lut_count_d > lut_hwm_d) lut_hwm_d = lut_count_d;
+    end
+
+    // ---- end of the clock ----
+    t_abs_d = t_next;
+    t_mod_d = t_next_mod;
+    since_period_d = sol ? 32'd0 : ((since_period == 32'hFFFF_FFFF) ? since_period :
+                                                                      since_period + 1);
+    if (fr_push) begin
+      fr_count_d = fr_count_d + 1'b1;
+      if (fr_count_d > frame_hwm_d) frame_hwm_d = fr_count_d;
+    end
+    c_cycles_d = sat_add(c_cycles_d, 3'd1);
+  end
+
+  // Line-buffer write port: the open line's bank pair, one pixel per clock.
+  always_comb begin
+    for (int k = 0; k < 4; k++) bank_we[k] = wr && (1'(k >> 1) == w_rp_d) && (1'(k & 1) == wcol[0]);
+    bank_waddr = BANK_AW'((32'(w_amod_d) >> 1) * HALF_COLS + (32'(wcol) >> 1));
+    bank_wdata = wval;
+  end
+
+  for (genvar k = 0; k < 4; k++) begin : g_bank
+    ldc_bank_ram #(
+        .WIDTH(WORD),
+        .DEPTH(BANK_DEPTH)
+    ) u_bank (
+        .clk  (ap_clk),
+        .we   (bank_we[k] && ap_rst_n),
+        .waddr(bank_waddr),
+        .wdata(bank_wdata),
+        .re   (bank_re[k] && ap_rst_n),
+        .raddr(bank_raddr[k]),
+        .rdata(bank_q[k])
+    );
+  end
+
+  // Small storage: frame descriptors, start-of-frame clocks, LUT FIFO and output FIFO entries.
+  always_ff @(posedge ap_clk) begin
+    if (ap_rst_n) begin
+      if (fr_push) begin
+        fr_in_w[fr_tail] <= in_w_d;
+        fr_in_h[fr_tail] <= in_h_d;
+        fr_out_w[fr_tail] <= ac_out_w_d;
+        fr_out_h[fr_tail] <= ac_out_h_d;
+        fr_rows[fr_tail] <= ac_rows_d;
+        fr_lat[fr_tail] <= ac_lat_d;
+        fr_border[fr_tail] <= in_border_d;
+        fr_base[fr_tail] <= in_base_d;
+        fr_id[fr_tail] <= next_id;
+      end
+      if (sof_we) sof_cycle[next_id] <= cycle;
+      if (lut_push) lut_mem[lut_tail] <= s_axis_lut_tdata;
+      if (out_push) out_mem[out_tail] <= s4_beat;
+    end
+  end
+
+  always_ff @(posedge ap_clk) begin
+    cycle <= ap_rst_n ? cycle + 1 : '0;
+    if (!ap_rst_n) begin
+      sh_in_w <= '0;
+      sh_in_h <= '0;
+      sh_out_w <= '0;
+      sh_out_h <= '0;
+      sh_rows <= '0;
+      sh_lat <= '0;
+      sh_border <= '0;
+      ac_in_w <= '0;
+      ac_in_h <= '0;
+      ac_out_w <= '0;
+      ac_out_h <= '0;
+      ac_rows <= '0;
+      ac_lat <= '0;
+      ac_border <= '0;
+      enable <= 1'b0;
+      commit_pending <= 1'b0;
+      flags <= '0;
+      aw_full <= 1'b0;
+      w_full <= 1'b0;
+      b_valid <= 1'b0;
+      r_valid <= 1'b0;
+      aw_addr <= '0;
+      w_data <= '0;
+      w_strb <= '0;
+      r_data <= '0;
+      b_resp <= '0;
+      r_resp <= '0;
+      c_sched <= '0;
+      c_outside <= '0;
+      c_partial <= '0;
+      c_stream_err <= '0;
+      c_in_pixels <= '0;
+      c_out_pixels <= '0;
+      c_cycles <= '0;
+      c_dropped <= '0;
+      c_frames_in <= '0;
+      c_frames_out <= '0;
+      c_reads_early <= '0;
+      c_reads_late <= '0;
+      c_in_stall <= '0;
+      latency_last <= '0;
+      line_rows_hwm <= '0;
+      lut_hwm <= '0;
+      out_hwm <= '0;
+      frame_hwm <= '0;
+      t_abs <= '0;
+      t_mod <= '0;
+      since_period <= '0;
+      p_meas <= '0;
+      last_sol_cycle <= '0;
+      last_start_real <= 1'b0;
+      in_state <= S_WAIT_SOF;
+      in_frame_open <= 1'b0;
+      in_w <= '0;
+      in_h <= '0;
+      in_border <= '0;
+      in_base <= '0;
+      in_row <= '0;
+      in_col <= '0;
+      w_rp <= 1'b0;
+      w_amod <= '0;
+      fill_rest <= 1'b0;
+      drop_eol <= 1'b0;
+      hold_valid <= 1'b0;
+      hold_data <= '0;
+      hold_user <= 1'b0;
+      hold_last <= 1'b0;
+      drop_run <= 1'b0;
+      last_frame_valid <= 1'b0;
+      next_id <= '0;
+      fr_head <= '0;
+      fr_count <= '0;
+      fetch_off <= '0;
+      fetch_u <= '0;
+      fetch_v <= '0;
+      iss_u <= '0;
+      iss_v <= '0;
+      lut_head <= '0;
+      lut_count <= '0;
+      out_head <= '0;
+      out_count <= '0;
+      s0_valid <= 1'b0;
+      s1_valid <= 1'b0;
+      s2_valid <= 1'b0;
+      s3_valid <= 1'b0;
+      s4_valid <= 1'b0;
+    end else begin
+      sh_in_w <= sh_in_w_d;
+      sh_in_h <= sh_in_h_d;
+      sh_out_w <= sh_out_w_d;
+      sh_out_h <= sh_out_h_d;
+      sh_rows <= sh_rows_d;
+      sh_lat <= sh_lat_d;
+      sh_border <= sh_border_d;
+      ac_in_w <= ac_in_w_d;
+      ac_in_h <= ac_in_h_d;
+      ac_out_w <= ac_out_w_d;
+      ac_out_h <= ac_out_h_d;
+      ac_rows <= ac_rows_d;
+      ac_lat <= ac_lat_d;
+      ac_border <= ac_border_d;
+      enable <= enable_d;
+      commit_pending <= commit_pending_d;
+      flags <= flags_d[11:0];
+      aw_full <= aw_full_d;
+      w_full <= w_full_d;
+      b_valid <= b_valid_d;
+      r_valid <= r_valid_d;
+      aw_addr <= aw_addr_d;
+      w_data <= w_data_d;
+      w_strb <= w_strb_d;
+      r_data <= r_data_d;
+      b_resp <= b_resp_d;
+      r_resp <= r_resp_d;
+      c_sched <= c_sched_d;
+      c_outside <= c_outside_d;
+      c_partial <= c_partial_d;
+      c_stream_err <= c_stream_err_d;
+      c_in_pixels <= c_in_pixels_d;
+      c_out_pixels <= c_out_pixels_d;
+      c_cycles <= c_cycles_d;
+      c_dropped <= c_dropped_d;
+      c_frames_in <= c_frames_in_d;
+      c_frames_out <= c_frames_out_d;
+      c_reads_early <= c_reads_early_d;
+      c_reads_late <= c_reads_late_d;
+      c_in_stall <= c_in_stall_d;
+      latency_last <= latency_last_d;
+      line_rows_hwm <= line_rows_hwm_d;
+      lut_hwm <= lut_hwm_d;
+      out_hwm <= out_hwm_d;
+      frame_hwm <= frame_hwm_d;
+      t_abs <= t_abs_d;
+      t_mod <= t_mod_d;
+      since_period <= since_period_d;
+      p_meas <= p_meas_d;
+      last_sol_cycle <= last_sol_cycle_d;
+      last_start_real <= last_start_real_d;
+      in_state <= in_state_d;
+      in_frame_open <= in_frame_open_d;
+      in_w <= in_w_d;
+      in_h <= in_h_d;
+      in_border <= in_border_d;
+      in_base <= in_base_d;
+      in_row <= in_row_d;
+      in_col <= in_col_d;
+      w_rp <= w_rp_d;
+      w_amod <= w_amod_d;
+      fill_rest <= fill_rest_d;
+      drop_eol <= drop_eol_d;
+      hold_valid <= hold_valid_d;
+      hold_data <= hold_data_d;
+      hold_user <= hold_user_d;
+      hold_last <= hold_last_d;
+      drop_run <= drop_run_d;
+      last_frame_valid <= last_frame_valid_d;
+      next_id <= next_id_d;
+      fr_head <= fr_head_d;
+      fr_count <= fr_count_d;
+      fetch_off <= fetch_off_d;
+      fetch_u <= fetch_u_d;
+      fetch_v <= fetch_v_d;
+      iss_u <= iss_u_d;
+      iss_v <= iss_v_d;
+      lut_head <= lut_head_d;
+      lut_count <= lut_count_d;
+      out_head <= out_head_d;
+      out_count <= out_count_d;
+      s0_valid <= s0_valid_d;
+      s0_word <= s0_word_d;
+      s0_u <= s0_u_d;
+      s0_v <= s0_v_d;
+      s0_frame <= s0_frame_d;
+      s1_valid <= s1_valid_d;
+      s1_frame <= s1_frame_d;
+      s1_u <= s1_u_d;
+      s1_v <= s1_v_d;
+      s1_due <= s1_due_d;
+      s1_x0 <= s1_x0_d;
+      s1_y0 <= s1_y0_d;
+      s1_ax <= s1_ax_d;
+      s1_ay <= s1_ay_d;
+      s1_inside <= s1_inside_d;
+      s2_valid <= s2_valid_d;
+      s2_use <= s2_use_d;
+      s2_prow <= s2_prow_d;
+      s2_pcol <= s2_pcol_d;
+      s2_ax <= s2_ax_d;
+      s2_ay <= s2_ay_d;
+      s2_border_out <= s2_border_out_d;
+      s2_border <= s2_border_d;
+      s2_user <= s2_user_d;
+      s2_last <= s2_last_d;
+      s2_eof <= s2_eof_d;
+      s2_id <= s2_id_d;
+      s3_valid <= s2_valid;
+      for (int c = 0; c < CHANNELS; c++) begin
+        s3_top[c] <= s3_top_d[c];
+        s3_bot[c] <= s3_bot_d[c];
+      end
+      if (s2_valid) begin
+        s3_ay <= s2_ay;
+        s3_border_out <= s2_border_out;
+        s3_border <= s2_border;
+        s3_user <= s2_user;
+        s3_last <= s2_last;
+        s3_eof <= s2_eof;
+        s3_id <= s2_id;
+      end
+      s4_valid <= s3_valid;
+      s4_beat <= s4_beat_d;
+    end
+  end
+
+  // ---- registered outputs ----
+  assign s_axis_video_tready = enable && !hold_valid;
+  assign s_axis_lut_tready = (lut_count != LC_W'(LUT_FIFO_DEPTH));
+  assign s_axis_mesh_tready = 1'b0;
+  assign m_axis_video_tvalid = (out_count != '0);
+  assign m_axis_video_tdata = out_mem[out_head][OB-1-:TDATA_BITS];
+  assign m_axis_video_tuser = out_mem[out_head][OB-TDATA_BITS-1];
+  assign m_axis_video_tlast = out_mem[out_head][OB-TDATA_BITS-2];
+  assign s_axi_ctrl_awready = !aw_full;
+  assign s_axi_ctrl_wready = !w_full;
+  assign s_axi_ctrl_bvalid = b_valid;
+  assign s_axi_ctrl_bresp = b_resp;
+  assign s_axi_ctrl_arready = !r_valid;
+  assign s_axi_ctrl_rvalid = r_valid;
+  assign s_axi_ctrl_rdata = r_data;
+  assign s_axi_ctrl_rresp = r_resp;
+endmodule
