@@ -135,21 +135,21 @@ module ldc_core_top #(
   function automatic logic [31:0] sat_add(input logic [31:0] v, input logic [2:0] inc);
     logic [32:0] s;
     s = {1'b0, v} + 33'(inc);
-    return s[32] ? 32'hFFFF_FFFF : s[31:0];
+    sat_add = s[32] ? 32'hFFFF_FFFF : s[31:0];
   endfunction
 
   function automatic logic [WORD-1:0] unpack(input logic [TDATA_BITS-1:0] d);
     logic [WORD-1:0] w;
     w = '0;
     for (int c = 0; c < CHANNELS; c++) w[c*PIXEL_BITS+:PIXEL_BITS] = d[c*PAD_BITS+:PIXEL_BITS];
-    return w;
+    unpack = w;
   endfunction
 
   function automatic logic [TDATA_BITS-1:0] pack(input logic [WORD-1:0] w);
     logic [TDATA_BITS-1:0] d;
     d = '0;
     for (int c = 0; c < CHANNELS; c++) d[c*PAD_BITS+:PIXEL_BITS] = w[c*PIXEL_BITS+:PIXEL_BITS];
-    return d;
+    pack = d;
   endfunction
 
   // UQ1.B weight of the second tap: the UQ0.F fraction rounded half up to B bits.
@@ -161,13 +161,13 @@ module ldc_core_top #(
       r = ({1'b0, f} + (COORD_FRAC + 1)'((1 << (COORD_FRAC - WEIGHT_BITS)) >> 1)) >>
           (COORD_FRAC - WEIGHT_BITS);
     end
-    return WB'(r);
+    weight_of = WB'(r);
   endfunction
 
   function automatic logic signed [PW-1:0] floor_of(input logic [CB-1:0] raw);
     logic signed [CB-1:0] s;
     s = $signed(raw);
-    return PW'(s >>> COORD_FRAC);
+    floor_of = PW'(s >>> COORD_FRAC);
   endfunction
 
   // ---- registers ------------------------------------------------------------------------------
@@ -377,7 +377,7 @@ module ldc_core_top #(
     logic [FC_W+FD_W:0] s;
     s = (FC_W + FD_W + 1)'(h) + (FC_W + FD_W + 1)'(off);
     if (s >= (FC_W + FD_W + 1)'(FD)) s = s - (FC_W + FD_W + 1)'(FD);
-    return FD_W'(s);
+    ring = FD_W'(s);
   endfunction
 
   always_comb begin

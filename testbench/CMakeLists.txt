@@ -106,3 +106,9 @@ if(LDC_CLANG_FORMAT)
 else()
   message(WARNING "clang-format not found: Style.ClangFormat is not registered (scripts/setup installs it)")
 endif()
+
+# The Verilated RTL against the cycle model (rtl/CMakeLists.txt builds the cores when verilator
+# is found).
+if(LDC_HAVE_VERILATOR)
+  ldc_test(rtl/test_verilog_cosim ldc_rtl ldc_verilog)
+endif()

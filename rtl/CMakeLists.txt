@@ -1,0 +1,66 @@
+# SPDX-License-Identifier: Apache-2.0
+# The SystemVerilog RTL (rtl/*.sv): the package generated from hls/ldc_config.h, lint and
+# second-front-end checks, a small synthesis, and the Verilated cores the co-simulation uses.
+# Every tool-dependent target exists only when its tool is found (scripts/setup installs them).
+set(LDC_RTL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ldc_config_pkg.sv
+    ${CMAKE_CURRENT_SOURCE_DIR}/ldc_bank_ram.sv ${CMAKE_CURRENT_SOURCE_DIR}/ldc_core_top.sv)
+
+# One source of truth: the checked-in package must equal the generator's output.
+add_executable(ldc_gen_config_pkg gen_config_pkg.cpp)
+target_link_libraries(ldc_gen_config_pkg PRIVATE ldc::hls ldc::project)
+target_include_directories(ldc_gen_config_pkg PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME Rtl.ConfigPackageInSync
+         COMMAND ${CMAKE_COMMAND} -DGEN=$<TARGET_FILE:ldc_gen_config_pkg>
+                 -DPKG=${CMAKE_CURRENT_SOURCE_DIR}/ldc_config_pkg.sv
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ldc_config_pkg.sv
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_config_pkg.cmake)
+
+find_program(LDC_IVERILOG iverilog)
+if(LDC_IVERILOG)
+  add_test(NAME Rtl.IcarusCompiles
+           COMMAND ${LDC_IVERILOG} -g2012 -Wall -o ${CMAKE_CURRENT_BINARY_DIR}/ldc_core_top.vvp
+                   ${LDC_RTL_SOURCES})
+else()
+  message(WARNING "iverilog not found: Rtl.IcarusCompiles is not registered (scripts/setup installs it)")
+endif()
+
+find_program(LDC_YOSYS yosys)
+if(LDC_YOSYS)
+  add_test(NAME Rtl.YosysSynthSmall
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/synth --small --out ${CMAKE_CURRENT_BINARY_DIR}/synth_small)
+  set_tests_properties(Rtl.YosysSynthSmall PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "yosys not found: Rtl.YosysSynthSmall is not registered (scripts/setup installs it)")
+endif()
+
+find_package(verilator QUIET HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+if(verilator_FOUND)
+  add_test(NAME Rtl.VerilatorLint
+           COMMAND ${VERILATOR_BIN} --lint-only -Wall -sv --top-module ldc_core_top ${LDC_RTL_SOURCES})
+  # ldc_verilog: ldc_core_top Verilated once per pixel format and precision of the golden vectors
+  # (class Vldc_<pixel>_<preset>; hls/ldc_config.h: default F = B = 11, opencv F = B = 5), all in
+  # one library so the Verilator runtime is linked once. -O1 and one thread: the build stays
+  # cheap on two cores.
+  add_library(ldc_verilog STATIC)
+  function(ldc_verilate name bits channels frac weight)
+    verilate(ldc_verilog PREFIX Vldc_${name} TOP_MODULE ldc_core_top
+             SOURCES ${LDC_RTL_SOURCES}
+             VERILATOR_ARGS -O1 -Wno-fatal --x-assign 0 --x-initial 0
+                            -GPIXEL_BITS=${bits} -GCHANNELS=${channels}
+                            -GCOORD_FRAC=${frac} -GWEIGHT_BITS=${weight}
+             OPT_FAST -O1 OPT_SLOW -O0 OPT_GLOBAL -O1)
+  endfunction()
+  ldc_verilate(mono8_default 8 1 11 11)
+  ldc_verilate(mono8_opencv 8 1 5 5)
+  ldc_verilate(rgb8_default 8 3 11 11)
+  ldc_verilate(rgb8_opencv 8 3 5 5)
+  ldc_verilate(mono10_default 10 1 11 11)
+  ldc_verilate(mono12_default 12 1 11 11)
+  ldc_verilate(mono12_opencv 12 1 5 5)
+  # Consumers see the Verilator headers as system headers (the project's -Werror flags).
+  get_target_property(dirs ldc_verilog INTERFACE_INCLUDE_DIRECTORIES)
+  set_target_properties(ldc_verilog PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${dirs}")
+  set(LDC_HAVE_VERILATOR ON PARENT_SCOPE)
+else()
+  message(WARNING "verilator not found: the RTL co-simulation is not built (scripts/setup installs it)")
+endif()

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: Apache-2.0
+// Drives a LockstepCore (cycle model + Verilated RTL) with the rtl_model drivers: frames with
+// optional per-line lengths and beat edits (broken streams), a LUT stream, an output TREADY
+// pattern and real timing; after every complete output frame, and once more at the end, it reads
+// every status, counter and evidence register over AXI4-Lite, so the register file is compared
+// at the end of each frame (LockstepCore compares RDATA on every read).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rtl/cosim/verilog_core.h"
+#include "rtl_model/rtl_drivers.h"
+
+namespace ldc {
+namespace rtl {
+
+/// The registers read back after every frame: STATUS, CONTROL, the active set, counters and
+/// evidence (the whole read-only map of the LUT core).
+inline std::vector<std::uint32_t> cosim_readback_registers() {
+  std::vector<std::uint32_t> regs = {kRegControl,     kRegStatus,      kRegMaxWidth, kRegMaxHeight,
+                                     kRegMaxLineRows, kRegPixelFormat, kRegLutFormat};
+  for (std::uint32_t a = kRegActiveBase; a < kRegActiveBase + 4u * kConfigRegs; a += 4)
+    regs.push_back(a);
+  for (std::uint32_t a = kRegScheduleViolations; a <= kRegMeshNodes; a += 4) regs.push_back(a);
+  for (std::uint32_t a = kRegLatencyCycles; a <= kRegGenLatency; a += 4) regs.push_back(a);
+  return regs;
+}
+
+template <class Core>
+struct CosimStimulus {
+  using Frame = typename VideoSource<Core>::Frame;
+  std::vector<Frame> frames;
+  int out_width = 0, out_height = 0;
+  std::vector<std::uint64_t> lut_words;  ///< one frame of s_axis_lut words
+  int lut_frames = 0;                    ///< LUT repetitions (usually frames.size())
+  RegisterSet regs;
+  VideoTiming timing = back_to_back_timing();
+  ReadyPattern out_ready;
+  double lut_valid_probability = 1.0;
+  std::uint32_t lut_seed = 1;
+  std::uint64_t max_clocks = 2000000;
+};
+
+template <class Core>
+struct CosimOutcome {
+  bool finished = false;     ///< source exhausted, core idle, no mismatch
+  bool mismatch = false;     ///< the RTL and the model disagreed (see what, cycle)
+  std::string what;          ///< the first mismatch
+  std::uint64_t cycle = 0;   ///< its clock
+  std::uint64_t clocks = 0;  ///< clocks compared
+  std::uint64_t register_reads = 0;
+  std::vector<std::vector<typename Core::Tdata>> frames;  ///< complete output frames
+};
+
+/// Runs the stimulus; never throws for a mismatch (it is returned).
+template <class Core>
+CosimOutcome<Core> run_cosim(const CosimStimulus<Core>& s) {
+  CosimOutcome<Core> out;
+  Harness<Core> hs(RtlParams(), s.timing, s.out_width, s.out_height, s.out_ready);
+  const std::vector<std::uint32_t> readback = cosim_readback_registers();
+  try {
+    hs.reset();
+    hs.lut.load(s.lut_words, s.lut_frames);
+    hs.lut.set_valid_probability(s.lut_valid_probability, s.lut_seed);
+    hs.configure(s.regs);
+    for (const auto& f : s.frames) hs.video.add_frame(f);
+    std::size_t seen = 0;
+    for (std::uint64_t i = 0; i < s.max_clocks; ++i) {
+      if (hs.video.done() && hs.core.idle() && !hs.axil.busy()) break;
+      hs.step();
+      if (hs.sink.complete_frames() != seen) {
+        seen = hs.sink.complete_frames();
+        for (std::uint32_t a : readback) hs.axil.queue_read(a);
+      }
+      hs.axil.results().clear();
+    }
+    out.finished = hs.video.done() && hs.core.idle() && !hs.axil.busy();
+    for (std::uint32_t a : readback) hs.read_reg(a);
+    out.register_reads = hs.core.register_reads();
+  } catch (const CosimMismatch& e) {
+    out.mismatch = true;
+    out.finished = false;
+    out.what = e.what();
+    out.cycle = e.cycle();
+  }
+  out.clocks = hs.core.clocks_compared();
+  const std::size_t complete = hs.sink.complete_frames();
+  for (std::size_t i = 0; i < complete; ++i) out.frames.push_back(hs.sink.frames()[i]);
+  return out;
+}
+
+}  // namespace rtl
+}  // namespace ldc

@@ -1,0 +1,363 @@
+// SPDX-License-Identifier: Apache-2.0
+// Co-simulation of the Verilated ldc_core_top (rtl/) against the cycle model (rtl_model/):
+// every output port compared at every clock (LockstepCore), every status, counter and evidence
+// register read back and compared after every output frame, on the golden vectors of the
+// Verilated formats, seeded random configurations, broken streams and random output
+// backpressure. Oracle: the cycle model (itself checked against the HLS model and the golden
+// vectors in rtl_model/test_golden_vectors.cpp); the vectors' expected.hex is also compared.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <sstream>
+
+#include "Vldc_mono10_default.h"
+#include "Vldc_mono12_default.h"
+#include "Vldc_mono12_opencv.h"
+#include "Vldc_mono8_default.h"
+#include "Vldc_mono8_opencv.h"
+#include "Vldc_rgb8_default.h"
+#include "Vldc_rgb8_opencv.h"
+#include "host/artifacts/core_file.h"
+#include "host/flows/vectors.h"
+#include "host/hw/lut.h"
+#include "host/util/file_util.h"
+#include "host/util/image_io.h"
+#include "rtl/cosim/cosim_run.h"
+
+namespace ldc {
+namespace {
+namespace fs = std::filesystem;
+using hw::PrecisionDefault;
+using hw::PrecisionOpenCV;
+using rtl::CosimOutcome;
+using rtl::CosimStimulus;
+
+using Mono8 = rtl::LockstepCore<Vldc_mono8_default, PixelMono8, PrecisionDefault>;
+using Mono8Cv = rtl::LockstepCore<Vldc_mono8_opencv, PixelMono8, PrecisionOpenCV>;
+using Rgb8 = rtl::LockstepCore<Vldc_rgb8_default, PixelRgb8, PrecisionDefault>;
+using Rgb8Cv = rtl::LockstepCore<Vldc_rgb8_opencv, PixelRgb8, PrecisionOpenCV>;
+using Mono10 = rtl::LockstepCore<Vldc_mono10_default, PixelMono10, PrecisionDefault>;
+using Mono12 = rtl::LockstepCore<Vldc_mono12_default, PixelMono12, PrecisionDefault>;
+using Mono12Cv = rtl::LockstepCore<Vldc_mono12_opencv, PixelMono12, PrecisionOpenCV>;
+using Frame = CosimStimulus<Mono8>::Frame;
+using Tdata = Mono8::Tdata;
+
+const fs::path kVectors = fs::path(LDC_SOURCE_DIR) / "vectors";
+
+/// Image -> TDATA beats (UG934: RGB as channel 0 = G, 1 = B, 2 = R; OpenCV stores BGR).
+template <class Core>
+std::vector<typename Core::Tdata> to_tdata(const cv::Mat& img) {
+  using Px = typename Core::Pixel;
+  constexpr int kFromBgr[3] = {1, 0, 2};
+  std::vector<typename Core::Tdata> px;
+  for (int v = 0; v < img.rows; ++v)
+    for (int u = 0; u < img.cols; ++u) {
+      std::uint32_t d = 0;
+      for (int c = 0; c < Px::kChannels; ++c) {
+        const std::uint32_t s = Px::kChannels == 3      ? img.at<cv::Vec3b>(v, u)[kFromBgr[c]]
+                                : img.depth() == CV_16U ? std::uint32_t{img.at<std::uint16_t>(v, u)}
+                                                        : std::uint32_t{img.at<std::uint8_t>(v, u)};
+        d |= s << (c * Px::kPadBits);
+      }
+      px.push_back(static_cast<typename Core::Tdata>(d));
+    }
+  return px;
+}
+
+template <class Core>
+typename CosimStimulus<Core>::Frame frame_of(const std::vector<typename Core::Tdata>& px, int w,
+                                             int h) {
+  typename CosimStimulus<Core>::Frame f;
+  f.width = w;
+  f.height = h;
+  f.pixels = px;
+  return f;
+}
+
+// The outcome must be a clean, complete lockstep run; prints the first mismatching clock.
+template <class Core>
+void expect_lockstep(const CosimOutcome<Core>& r, const std::string& what) {
+  EXPECT_FALSE(r.mismatch) << what << ": first mismatch at " << r.what;
+  EXPECT_TRUE(r.finished) << what << ": did not finish within the clock bound";
+  EXPECT_GT(r.register_reads, 0u) << what;
+}
+
+struct VectorCase {
+  std::string name;
+  LoadedCore core;
+  cv::Mat input, expected;
+};
+
+std::vector<std::string> vector_cases() {
+  std::vector<std::string> names;
+  const auto m = nlohmann::json::parse(read_file_text((kVectors / "manifest.json").string()));
+  for (const auto& n : m.at("cases")) names.push_back(n.get<std::string>());
+  return names;
+}
+
+template <class Core>
+CosimStimulus<Core> vector_stimulus(const VectorCase& vc, int frames) {
+  CosimStimulus<Core> s;
+  const auto px = to_tdata<Core>(vc.input);
+  for (int k = 0; k < frames; ++k)
+    s.frames.push_back(frame_of<Core>(px, vc.input.cols, vc.input.rows));
+  s.out_width = vc.core.lut.width;
+  s.out_height = vc.core.lut.height;
+  s.lut_words = lut_words(vc.core.lut);
+  s.lut_frames = frames;
+  s.regs = {vc.input.cols,
+            vc.input.rows,
+            vc.core.lut.width,
+            vc.core.lut.height,
+            vc.core.regs.line_rows,
+            vc.core.regs.latency_rows,
+            rtl::PixelPack<typename Core::Pixel>::splat(vc.core.regs.border)};
+  return s;
+}
+
+template <class Core>
+void expect_frames_equal(const CosimOutcome<Core>& r, const cv::Mat& want_img, std::size_t frames,
+                         const std::string& name) {
+  const auto want = to_tdata<Core>(want_img);
+  ASSERT_EQ(r.frames.size(), frames) << name;
+  for (std::size_t k = 0; k < frames; ++k) {
+    std::size_t bad = 0;
+    std::ostringstream first;
+    for (std::size_t i = 0; i < want.size(); ++i)
+      if (r.frames[k][i] != want[i] && bad++ < 8)
+        first << "  (" << i % static_cast<std::size_t>(want_img.cols) << ","
+              << i / static_cast<std::size_t>(want_img.cols) << "): rtl 0x" << std::hex
+              << std::uint64_t{r.frames[k][i]} << " expected 0x" << std::uint64_t{want[i]}
+              << std::dec << "\n";
+    EXPECT_EQ(bad, 0u) << name << " frame " << k << ": " << bad << " differing pixels\n"
+                       << first.str();
+  }
+}
+
+// Back to back with a ready output (the run_rtl_model shape), then two frames with blanking,
+// random output backpressure and a gappy LUT stream.
+template <class Core>
+void run_vector(const VectorCase& vc) {
+  {
+    const CosimOutcome<Core> r = rtl::run_cosim(vector_stimulus<Core>(vc, 1));
+    expect_lockstep(r, vc.name + " back to back");
+    expect_frames_equal(r, vc.expected, 1, vc.name + " back to back");
+  }
+  CosimStimulus<Core> s = vector_stimulus<Core>(vc, 2);
+  s.timing = rtl::parse_timing(std::to_string(vc.input.cols) + "x" + std::to_string(vc.input.rows) +
+                               "+24+3");
+  const std::uint32_t seed = 1000u + static_cast<std::uint32_t>(vc.input.cols);
+  s.out_ready = rtl::parse_ready_pattern("random:0.8:" + std::to_string(seed));
+  s.lut_valid_probability = 0.9;
+  s.lut_seed = seed + 1;
+  SCOPED_TRACE("out_ready random:0.8:" + std::to_string(seed) + ", LUT TVALID p = 0.9 seed " +
+               std::to_string(seed + 1));
+  const CosimOutcome<Core> r = rtl::run_cosim(s);
+  expect_lockstep(r, vc.name + " timed");
+  expect_frames_equal(r, vc.expected, 2, vc.name + " timed");
+}
+
+class VerilogVector : public ::testing::TestWithParam<std::string> {};
+
+// Every golden vector through the Verilated core of its format (generator vectors stream their
+// generated LUT: the RTL generators are not written yet).
+TEST_P(VerilogVector, EqualsModelCycleForCycleAndExpectedOutput) {
+  VectorCase vc;
+  vc.name = GetParam();
+  const fs::path dir = kVectors / vc.name;
+  vc.core = load_core((dir / "core.json").string());
+  ASSERT_TRUE(vc.core.pixel.has_value());
+  vc.input = read_image((dir / "input.png").string());
+  vc.expected = frame_from_hex(read_file_text((dir / "expected.hex").string()), vc.core.lut.width,
+                               vc.core.lut.height, pixel_kind_name(*vc.core.pixel));
+  const bool cv = vc.core.lut.format.preset == Preset::kOpenCV;
+  switch (*vc.core.pixel) {
+    case PixelKind::kMono8:
+      return cv ? run_vector<Mono8Cv>(vc) : run_vector<Mono8>(vc);
+    case PixelKind::kRgb8:
+      return cv ? run_vector<Rgb8Cv>(vc) : run_vector<Rgb8>(vc);
+    case PixelKind::kMono10:
+      ASSERT_FALSE(cv) << "no mono10 opencv core is Verilated";
+      return run_vector<Mono10>(vc);
+    case PixelKind::kMono12:
+      return cv ? run_vector<Mono12Cv>(vc) : run_vector<Mono12>(vc);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, VerilogVector, ::testing::ValuesIn(vector_cases()));
+
+// A random small configuration: image, LUT (fractional coordinates around and outside the
+// source, some "outside" codes), N, L, border, timing, output and LUT handshake patterns.
+template <class Core>
+CosimStimulus<Core> random_stimulus(std::uint32_t seed) {
+  using P = typename Core::Prec;
+  using Px = typename Core::Pixel;
+  std::mt19937 rng(seed);
+  auto uni = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  CosimStimulus<Core> s;
+  const int w = uni(4, 40), h = uni(3, 24), ow = uni(2, 40), oh = uni(2, 24);
+  const int frames = uni(1, 3);
+  std::vector<typename Core::Tdata> px(static_cast<std::size_t>(w * h));
+  for (auto& p : px) {
+    std::uint32_t d = 0;
+    for (int c = 0; c < Px::kChannels; ++c)
+      d |= static_cast<std::uint32_t>(uni(0, static_cast<int>(Px::kMaxSample)))
+           << (c * Px::kPadBits);
+    p = static_cast<typename Core::Tdata>(d);
+  }
+  for (int k = 0; k < frames; ++k) s.frames.push_back(frame_of<Core>(px, w, h));
+  constexpr int kF = P::kCoordFracBits;
+  constexpr int kCoordBits = hw::LutFormat<P>::kCoordBits;
+  const std::uint64_t mask = (std::uint64_t{1} << kCoordBits) - 1;
+  const std::int64_t outside = hw::LutFormat<P>::kOutsideRaw;
+  const int spread = uni(0, 3);  // rows of vertical displacement
+  for (int v = 0; v < oh; ++v)
+    for (int u = 0; u < ow; ++u) {
+      std::int64_t x = static_cast<std::int64_t>(uni(-3 * (1 << kF), (w + 2) << kF));
+      std::int64_t y = static_cast<std::int64_t>(v * h / oh) * (std::int64_t{1} << kF) +
+                       uni(-spread * (1 << kF), spread << kF);
+      if (uni(0, 30) == 0) x = y = outside;
+      s.lut_words.push_back((static_cast<std::uint64_t>(x) & mask) |
+                            ((static_cast<std::uint64_t>(y) & mask) << kCoordBits));
+    }
+  s.lut_frames = frames;
+  s.out_width = ow;
+  s.out_height = oh;
+  const int n = uni(2, 12);
+  s.regs = {w,
+            h,
+            ow,
+            oh,
+            n,
+            uni(0, n),
+            rtl::PixelPack<Px>::splat(static_cast<std::uint32_t>(uni(0, 255)))};
+  if (uni(0, 1))
+    s.timing = rtl::parse_timing(std::to_string(w) + "x" + std::to_string(h) + "+" +
+                                 std::to_string(uni(0, 30)) + "+" + std::to_string(uni(0, 6)));
+  s.out_ready = rtl::parse_ready_pattern("random:0." + std::to_string(uni(3, 9)) + ":" +
+                                         std::to_string(seed));
+  s.lut_valid_probability = uni(0, 1) ? 1.0 : 0.7;
+  s.lut_seed = seed * 7u + 3u;
+  return s;
+}
+
+template <class Core>
+void run_random(std::uint32_t first, std::uint32_t last, const char* core) {
+  for (std::uint32_t seed = first; seed <= last; ++seed) {
+    SCOPED_TRACE(std::string(core) + " seed " + std::to_string(seed));
+    const CosimOutcome<Core> r = rtl::run_cosim(random_stimulus<Core>(seed));
+    expect_lockstep(r, std::string(core) + " random seed " + std::to_string(seed));
+    if (r.mismatch) break;
+  }
+}
+
+TEST(VerilogCosim, SeededRandomConfigurations) {
+  run_random<Mono8>(1, 40, "mono8 default");
+  run_random<Mono8Cv>(101, 115, "mono8 opencv");
+  run_random<Rgb8>(201, 215, "rgb8 default");
+  run_random<Mono12Cv>(301, 310, "mono12 opencv");
+}
+
+// Broken input streams (docs/rtl-model.md, "Broken streams"), each followed by a clean frame.
+TEST(VerilogCosim, BrokenStreams) {
+  const int w = 16, h = 8;
+  std::vector<Tdata> px(static_cast<std::size_t>(w * h));
+  for (std::size_t i = 0; i < px.size(); ++i) px[i] = static_cast<Tdata>((i * 37u + 11u) & 0xFF);
+  struct Case {
+    const char* name;
+    std::function<void(Frame&)> edit;
+  };
+  const std::vector<Case> cases = {
+      {"early TLAST",
+       [](Frame& f) {
+         f.line_beats.assign(8, 16);
+         f.line_beats[3] = 10;
+       }},
+      {"late TLAST",
+       [](Frame& f) {
+         f.line_beats.assign(8, 16);
+         f.line_beats[2] = 21;
+       }},
+      {"missing TLAST",
+       [](Frame& f) {
+         f.edit = [](int line, int col, rtl::VideoSource<Mono8>::Beat& b) {
+           if (line == 4 && col == 15) b.last = false;
+           return true;
+         };
+       }},
+      {"missing SOF",
+       [](Frame& f) {
+         f.edit = [](int line, int col, rtl::VideoSource<Mono8>::Beat& b) {
+           if (line == 0 && col == 0) b.user = false;
+           return true;
+         };
+       }},
+      {"SOF inside a line",
+       [](Frame& f) {
+         f.edit = [](int line, int col, rtl::VideoSource<Mono8>::Beat& b) {
+           if (line == 3 && col == 5) b.user = true;
+           return true;
+         };
+       }},
+      {"missing lines", [](Frame& f) { f.height = 5; }},
+      {"extra lines",
+       [](Frame& f) {
+         f.pixels.resize(16 * 11);
+         f.height = 11;
+       }},
+      {"dropped beats",
+       [](Frame& f) {
+         f.edit = [](int line, int col, rtl::VideoSource<Mono8>::Beat&) {
+           return !(line == 2 && (col == 3 || col == 4));
+         };
+       }},
+  };
+  for (const Case& c : cases) {
+    for (const char* timing : {"", "16x8+6+2"}) {
+      SCOPED_TRACE(std::string(c.name) + " timing " + (*timing ? timing : "back-to-back"));
+      CosimStimulus<Mono8> s;
+      Frame broken = frame_of<Mono8>(px, w, h);
+      c.edit(broken);
+      s.frames = {frame_of<Mono8>(px, w, h), broken, frame_of<Mono8>(px, w, h)};
+      if (*timing) s.timing = rtl::parse_timing(timing);
+      s.out_width = 14;
+      s.out_height = 7;
+      for (int v = 0; v < 7; ++v)
+        for (int u = 0; u < 14; ++u) {
+          const std::uint64_t x = static_cast<std::uint64_t>(u * 2200 + 700);
+          const std::uint64_t y = static_cast<std::uint64_t>(v * 2100 + 1500);
+          s.lut_words.push_back(x | (y << 23));
+        }
+      // A SOF inside a line cuts the broken frame and starts one more frame with it.
+      s.lut_frames = std::string(c.name) == "SOF inside a line" ? 4 : 3;
+      s.regs = {w, h, 14, 7, 6, 3, 0x40};
+      s.out_ready = rtl::parse_ready_pattern("random:0.85:77");
+      const CosimOutcome<Mono8> r = rtl::run_cosim(s);
+      expect_lockstep(r, c.name);
+    }
+  }
+}
+
+// The register file: shadow writes without COMMIT never take effect, COMMIT applies at the next
+// SOF, byte strobes, CLEAR, W1C status, SLVERR on read-only, unmapped and misaligned addresses.
+TEST(VerilogCosim, RegisterFileAccesses) {
+  rtl::Harness<Mono8> hs(rtl::RtlParams(), rtl::back_to_back_timing(), 4, 4, rtl::ReadyPattern());
+  hs.reset();
+  hs.write_reg(rtl::kRegInWidth, 0x12345678u);
+  hs.write_reg(rtl::kRegBorder, 0xAABBCCDDu, 0x2);
+  hs.write_reg(rtl::kRegLineRows, 300);
+  hs.write_reg(rtl::kRegMaxWidth, 5);
+  hs.write_reg(0x3FC, 1);
+  hs.write_reg(rtl::kRegInHeight + 1, 1);
+  hs.write_reg(rtl::kRegControl, rtl::kControlEnable | rtl::kControlCommit | rtl::kControlClear);
+  hs.write_reg(rtl::kRegStatus, 0xFFFFFFFFu);
+  for (std::uint32_t a = 0; a < 0x100; a += 4) hs.read_reg(a);
+  hs.read_reg(0x002);
+  hs.read_reg(0x1000);
+  EXPECT_GT(hs.core.clocks_compared(), 100u);
+  EXPECT_EQ(hs.core.register_reads(), 66u);
+}
+
+}  // namespace
+}  // namespace ldc
