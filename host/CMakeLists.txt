@@ -24,7 +24,7 @@ ldc_library(ldc_lens
           lens/lens_model.cpp
   DEPS ldc_util Eigen3::Eigen)
 ldc_library(ldc_analysis
-  SOURCES analysis/reference.cpp
+  SOURCES analysis/niq.cpp analysis/reference.cpp
   DEPS ldc_lens)
 ldc_library(ldc_hw
   SOURCES hw/coord_modes.cpp hw/coord_modes_mesh.cpp hw/coord_modes_poly.cpp
