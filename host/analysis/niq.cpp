@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 #include "host/util/error.h"
 
@@ -167,6 +168,33 @@ cv::Mat gamma_image(const cv::Mat& image, int bits, double gamma) {
       }
     }
   return out;
+}
+
+std::vector<NiqRow> niq_table(const cv::Mat& image, int bits, const std::vector<double>& gammas,
+                              const std::vector<int>& blocks) {
+  const cv::Mat luma = luma_image(image);
+  std::vector<NiqRow> rows;
+  for (const double g : gammas) {
+    const cv::Mat img = gamma_image(luma, bits, g);
+    const LumaStats s = luma_stats(img, bits);
+    for (const int b : blocks) {
+      NiqRow r;
+      r.gamma = g;
+      r.block = b == 0 ? "global" : std::to_string(b);
+      r.nld = nld(s);
+      r.ncd = ncd_image(img, bits, b);
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+cv::Mat niq_prepare(const cv::Mat& image, int width, int height) {
+  check_type(image, "NIQ image");
+  if (width <= 0) return luma_image(image);
+  cv::Mat resized;
+  cv::resize(image, resized, cv::Size(width, height), 0.0, 0.0, cv::INTER_AREA);
+  return luma_image(resized);
 }
 
 namespace {

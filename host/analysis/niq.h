@@ -67,6 +67,15 @@ struct NiqRow {
   double nld = 0.0, ncd = 0.0;
 };
 
+/// The chapter's Tables 2.5/2.6: for every gamma and block (0 = global), the NIQ of
+/// gamma_image(luma_image(image), bits, gamma). Rows ordered by gamma, then block.
+std::vector<NiqRow> niq_table(const cv::Mat& image, int bits, const std::vector<double>& gammas,
+                              const std::vector<int>& blocks);
+
+/// The table's image preparation: cv::resize with INTER_AREA to width x height (unchanged if
+/// width = 0), then the eq. 2.21 luma image.
+cv::Mat niq_prepare(const cv::Mat& image, int width, int height);
+
 /// Tone curve: table[k] for input code k in [0, 2^in_bits − 1], values in [0, 2^out_bits − 1].
 struct ToneCurve {
   std::string method;  ///< "cho", "gamma:G", "srgb", "bt709"

@@ -50,6 +50,18 @@ case "$case_name" in
     done
     echo "ok: pipeline"
     ;;
+  niq)
+    # Table 2.5's layout on OpenCV's baboon; JSON rows; bad gammas and missing images.
+    baboon=/usr/share/doc/opencv-doc/examples/data/baboon.jpg
+    [ -f "$baboon" ] || { echo "skip: $baboon not installed"; exit 0; }
+    "$ldc" niq --image "$baboon" --resize 200x200 --json "$work/niq.json" >"$work/niq.txt" || fail "niq"
+    grep -q "NCD 16x16" "$work/niq.txt" || fail "niq table: $(cat "$work/niq.txt")"
+    [ "$(grep -c '"block"' "$work/niq.json")" -eq 28 ] || fail "niq json does not hold 28 rows"
+    expect_error 2 "not a positive number" -- "$ldc" niq --image "$baboon" --gamma 0,1
+    expect_error 2 "not one of global" -- "$ldc" niq --image "$baboon" --blocks 5
+    expect_error 3 "no_such.png" -- "$ldc" niq --image "$work/no_such.png"
+    echo "ok: niq"
+    ;;
   bad_lens)
     printf '%%YAML:1.0\ncamera_matrix: [1, 2\n' >"$work/broken.yml"
     mkdir -p "$work/out"; echo keep >"$work/out/core.json"

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <opencv2/imgcodecs.hpp>
 #include <random>
 
 #include "host/analysis/niq.h"
@@ -222,6 +223,48 @@ TEST(ToneCurve, ApplyMapsEverySample) {
   EXPECT_EQ(out.type(), CV_8UC1);
   EXPECT_EQ(out.at<std::uint8_t>(0, 0), 128);  // 255 sqrt(1024/4095) = 127.5 -> 128
   EXPECT_EQ(out.at<std::uint8_t>(0, 1), 255);
+}
+
+}  // namespace
+
+namespace {
+
+// Table 2.5's image: OpenCV's baboon.jpg (package opencv-doc), 200x200 INTER_AREA, eq. 2.21.
+// The chapter's own figures are not available to this project (docs/tone.md), so the oracles
+// are derived bounds: OpenCV's mean for NLD at gamma 1, Jensen's inequality for the other gammas
+// (x^g is convex for g > 1, concave for g < 1; rounding moves the mean by at most 0.5 / 255), and
+// NCD(4) <= NCD(8) <= NCD(global) (200 is a multiple of 8, so every 8x8 block is exactly four
+// 4x4 blocks and its range is at least each of theirs).
+TEST(NiqTable, BaboonWithinDerivedBounds) {
+  const std::string path = "/usr/share/doc/opencv-doc/examples/data/baboon.jpg";
+  const cv::Mat src = cv::imread(path, cv::IMREAD_COLOR);
+  if (src.empty()) GTEST_SKIP() << path << " not installed (scripts/setup installs opencv-doc)";
+  const cv::Mat luma = ldc::niq_prepare(src, 200, 200);
+  ASSERT_EQ(luma.cols, 200);
+  const std::vector<double> gammas = {0.1, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0};
+  const std::vector<ldc::NiqRow> rows = ldc::niq_table(luma, 8, gammas, {0, 4, 8, 16});
+  ASSERT_EQ(rows.size(), 28u);
+  const double nld1 = rows[8].nld;
+  EXPECT_NEAR(nld1, cv::mean(luma)[0] / 255.0, 1e-12);
+  const double slack = 0.5 / 255.0;
+  for (std::size_t gi = 0; gi < gammas.size(); ++gi) {
+    const double g = gammas[gi], jensen = std::pow(nld1, g);
+    const ldc::NiqRow* r = &rows[gi * 4];
+    if (g > 1.0) {
+      EXPECT_GE(r[0].nld, jensen - slack) << "gamma " << g;
+    }
+    if (g < 1.0) {
+      EXPECT_LE(r[0].nld, jensen + slack) << "gamma " << g;
+    }
+    if (gi > 0) {
+      EXPECT_LT(r[0].nld, rows[(gi - 1) * 4].nld) << "NLD falls with gamma";
+    }
+    EXPECT_LE(r[1].ncd, r[2].ncd) << "gamma " << g;
+    EXPECT_LE(r[2].ncd, r[0].ncd) << "gamma " << g;
+    EXPECT_GT(r[1].ncd, 0.0);
+    std::printf("gamma %.1f  NLD %.4f  NCD 4 %.4f  8 %.4f  16 %.4f  global %.4f\n", g, r[0].nld,
+                r[1].ncd, r[2].ncd, r[3].ncd, r[0].ncd);
+  }
 }
 
 }  // namespace
