@@ -258,5 +258,42 @@ struct MeshFormat {
 };
 using MeshFormatDefault = MeshFormat<>;
 
+// ---------------------------------------------------------------------------------------------
+// Tone stage (issue 12, hls/ldc_tone.h and hls/ldc_stats.h): a bypassable tone LUT after the
+// bilinear interpolator and the NIQ statistics block. All integers, UQ{bits}.0 unless noted.
+//   luma10 = 3R + 6G + B (mono: 10 p)            UQ{kLuma10Bits}.0, exact (10·Y, eq. 2.21)
+//   luma code = floor((luma10 + 5) / 10)         UQ{in_bits}.0, histogram bin (round half up Y)
+//   Σ luma10 over the frame                      UQ{kLumaSumBits}.0, exact
+//   Σ (max − min) of luma10 over complete blocks UQ{kContrastSumBits}.0, exact, per B = 4, 8, 16
+//   block count                                  UQ{kBlockCountBits}.0
+//   histogram bin count                          UQ{kHistCountBits}.0
+// ---------------------------------------------------------------------------------------------
+constexpr int kToneMinOutBits = 8;   ///< narrowest tone LUT output sample
+constexpr int kToneMaxOutBits = 12;  ///< widest tone LUT output sample
+constexpr int kStatsBlocks = 3;      ///< NCD block sizes 4, 8, 16 (log2 2, 3, 4)
+constexpr int kStatsMinBlockLog2 = 2;
+constexpr int kStatsMaxBlockLog2 = kStatsMinBlockLog2 + kStatsBlocks - 1;
+constexpr long long kMaxFramePixels = static_cast<long long>(kMaxWidth) * kMaxHeight;
+
+/// Widths of the statistics registers for samples of kInBits bits.
+template <int kInBits>
+struct StatsFormat {
+  static constexpr int kMaxCode = (1 << kInBits) - 1;
+  static constexpr int kLuma10Bits = clog2(10LL * kMaxCode + 1);             ///< UQ16.0 at 12 bits
+  static constexpr int kLumaSumBits = kLuma10Bits + clog2(kMaxFramePixels);  ///< UQ38.0 at 12
+  static constexpr int kHistCountBits = clog2(kMaxFramePixels + 1);          ///< UQ23.0
+  static constexpr int kBins = 1 << kInBits;
+  static constexpr int kContrastSumBits =
+      kLuma10Bits + clog2(kMaxFramePixels >> (2 * kStatsMinBlockLog2));  ///< UQ34.0 at 12 bits
+  static constexpr int kBlockCountBits =
+      clog2((kMaxFramePixels >> (2 * kStatsMinBlockLog2)) + 1);  ///< UQ19.0
+  /// floor(v / 10) as (v * kDiv10Mul) >> kDiv10Shift, exact for v < 2^18 (ldc_stats.h).
+  static constexpr int kDiv10Shift = 19;
+  static constexpr long long kDiv10Mul = 52429;
+  static_assert(kInBits >= 1 && kInBits <= 12, "the statistics block takes 1..12-bit samples");
+  static_assert(10LL * kMaxCode + 5 < (1LL << 18), "the divide-by-10 multiplier's exact range");
+  static_assert(kLumaSumBits <= 64 && kContrastSumBits <= 64, "sums fit one 64-bit register pair");
+};
+
 }  // namespace hw
 }  // namespace ldc
