@@ -3,7 +3,8 @@
 # flow, which drives rtl_model/) in ldc_cli, main() alone in the executable.
 add_library(ldc_cli STATIC
   cmd_calibrate_chessboard.cpp cmd_calibrate_dots.cpp cmd_calibrate_lines.cpp cmd_coords.cpp
-  cmd_correct.cpp cmd_generate.cpp cmd_modes_report.cpp cmd_niq.cpp cmd_render_target.cpp cmd_report.cpp
+  cmd_correct.cpp cmd_generate.cpp cmd_modes_report.cpp cmd_niq.cpp cmd_tone.cpp
+  cmd_render_target.cpp cmd_report.cpp
   cmd_simulate.cpp cmd_sweep.cpp cmd_vectors.cpp simulate.cpp)
 target_link_libraries(ldc_cli PUBLIC ldc_calib ldc_rtl ldc_host CLI11::CLI11 ldc::project)
 target_precompile_headers(ldc_cli PRIVATE

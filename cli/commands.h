@@ -16,7 +16,8 @@ void add_simulate_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);         // cmd_sweep.cpp (issue 3)
 void add_modes_report_command(CLI::App& app);  // cmd_modes_report.cpp (issue 3)
 void add_render_target_command(CLI::App& app);
-void add_niq_command(CLI::App& app);  // cmd_niq.cpp (issue 12)
+void add_niq_command(CLI::App& app);   // cmd_niq.cpp (issue 12)
+void add_tone_command(CLI::App& app);  // cmd_tone.cpp (issue 12)
 // `calibrate` subcommands, each added to the `calibrate` app.
 void add_calibrate_chessboard_command(CLI::App& calibrate);
 void add_calibrate_dots_command(CLI::App& calibrate);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   ldc::cli::add_modes_report_command(app);
   ldc::cli::add_render_target_command(app);
   ldc::cli::add_niq_command(app);
+  ldc::cli::add_tone_command(app);
   CLI::App* calibrate =
       app.add_subcommand("calibrate", "Calibrate a lens from target images -> ldc lens JSON");
   calibrate->require_subcommand(1);

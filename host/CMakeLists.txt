@@ -40,7 +40,7 @@ ldc_library(ldc_artifacts
   SOURCES artifacts/core_file.cpp artifacts/rom_files.cpp
   DEPS ldc_fit ldc_sim)
 ldc_library(ldc_flows
-  SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/vectors.cpp
+  SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/tone_rom.cpp flows/vectors.cpp
   DEPS ldc_artifacts ldc_analysis)
 
 # Everything the host offers, for the layers above (calib, rtl_model, the CLI).

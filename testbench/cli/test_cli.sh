@@ -62,6 +62,32 @@ case "$case_name" in
     expect_error 3 "no_such.png" -- "$ldc" niq --image "$work/no_such.png"
     echo "ok: niq"
     ;;
+  tone)
+    # Cho's curve from an image, then the same curve from the statistics file it wrote.
+    baboon=/usr/share/doc/opencv-doc/examples/data/baboon.jpg
+    [ -f "$baboon" ] || { echo "skip: $baboon not installed"; exit 0; }
+    "$ldc" tone --image "$baboon" --method cho --out "$work/a" >"$work/a.txt" || fail "tone --image"
+    for f in tone.mem tone.coe tone.mif tone.h tone.bin tone_curve.png stats.json niq.json manifest.json; do
+      [ -s "$work/a/$f" ] || fail "tone wrote no $f"
+    done
+    [ "$(stat -c %s "$work/a/tone.bin")" -eq 256 ] || fail "tone.bin is not 256 one-byte entries"
+    grep -q "after" "$work/a.txt" || fail "tone printed no NIQ after: $(cat "$work/a.txt")"
+    "$ldc" tone --stats "$work/a/stats.json" --method cho --out "$work/b" >/dev/null || fail "tone --stats"
+    cmp "$work/a/tone.mem" "$work/b/tone.mem" || fail "the curve from stats.json differs"
+    ( cd "$work/a" && for f in tone.mem tone.bin tone_curve.png; do
+        want=$(grep -A1 "\"$f\"" manifest.json | grep -o '[0-9a-f]\{64\}')
+        [ "$(sha256sum "$f" | cut -c1-64)" = "$want" ] || exit 1
+      done ) || fail "manifest SHA-256 does not match the files"
+    "$ldc" tone --stats "$work/a/stats.json" --method srgb --in-bits 8 --out-bits 10 --out "$work/c" \
+      >/dev/null || fail "tone srgb"
+    [ "$(stat -c %s "$work/c/tone.bin")" -eq 512 ] || fail "10-bit entries are two bytes"
+    printf '{"format": "ldc-tone-stats", "version": 9}' >"$work/bad.json"
+    expect_error 3 "bad.json" -- "$ldc" tone --stats "$work/bad.json" --out "$work/d"
+    [ ! -e "$work/d/tone.mem" ] || fail "a failed tone wrote output"
+    expect_error 2 "not one of cho" -- "$ldc" tone --image "$baboon" --method log --out "$work/e"
+    expect_error 2 "exactly one of" -- "$ldc" tone --out "$work/f"
+    echo "ok: tone"
+    ;;
   bad_lens)
     printf '%%YAML:1.0\ncamera_matrix: [1, 2\n' >"$work/broken.yml"
     mkdir -p "$work/out"; echo keep >"$work/out/core.json"
