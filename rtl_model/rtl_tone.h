@@ -59,9 +59,10 @@ class RtlTone {
   std::uint32_t tbl_wr_data = 0;  ///< in: UQ{kOutBits}.0
   bool commit = false;            ///< in: COMMIT strobe
   // ---- registers (AXI4-Lite) --------------------------------------------------------------
-  int width = 0, height = 0;  ///< corrected frame size
-  bool bypass = true;         ///< 1: MSB-aligned pass-through
-  bool stats_tap = false;     ///< 0: corrected stream (default), 1: the tap_* port
+  int width = 0, height = 0;          ///< corrected frame size
+  bool bypass = true;                 ///< 1: MSB-aligned pass-through
+  bool stats_tap = false;             ///< 0: corrected stream (default), 1: the tap_* port
+  int tap_width = 0, tap_height = 0;  ///< the core's input frame size (stats_tap = 1)
   // ---- result registers (valid after a frame) ---------------------------------------------
   std::vector<std::uint32_t> result_histogram;
   std::uint64_t result_sum_luma10 = 0;
@@ -190,8 +191,8 @@ class RtlTone {
         bsum_[b] = 0;
         bcount_[b] = 0;
       }
-      frame_w_ = width;
-      frame_h_ = height;
+      frame_w_ = stats_tap ? tap_width : width;
+      frame_h_ = stats_tap ? tap_height : height;
     }
     const int v = luma10_of(w);
     ++hist_[static_cast<std::size_t>((v + 5) / 10)];

@@ -282,5 +282,32 @@ TEST(RtlTone, CommitMidFrameTakesEffectAtTheNextFrame) {
   EXPECT_EQ(t.flags, 0u);
 }
 
+TEST(RtlTone, InputTapMatchesHls) {
+  using Tone = rtl::RtlTone<PixelMono8, 8, false>;
+  const cv::Mat corrected = random_image(12, 20, CV_8UC1, 255, 41u);
+  const cv::Mat input = random_image(17, 23, CV_8UC1, 90, 42u);
+  Tone t;
+  t.width = 20;
+  t.height = 12;
+  t.tap_width = 23;
+  t.tap_height = 17;
+  t.stats_tap = true;
+  // The core's input beats arrive on the tap port (here before the corrected frame).
+  const auto in_beats = beats_of<Tone>(input);
+  for (const auto& b : in_beats) {
+    t.tap_valid = true;
+    t.tap_tdata = b.data;
+    t.tap_tuser = b.user;
+    t.tick();
+  }
+  t.tap_valid = false;
+  const std::vector<std::uint32_t> rtl = stream(t, {corrected}, 43u);
+  HlsToneModel h(PixelKind::kMono8, 8, false);
+  const ToneRun r = h.run_frame(corrected, true, true, input);
+  expect_equal<Tone>(rtl, words_of<Tone>(r.image, 8), 20);
+  expect_stats_equal(t, r.stats);
+  EXPECT_EQ(t.result_pixels, 17u * 23u);
+}
+
 }  // namespace
 }  // namespace ldc
