@@ -24,7 +24,7 @@ ldc_library(ldc_lens
           lens/lens_model.cpp
   DEPS ldc_util Eigen3::Eigen)
 ldc_library(ldc_analysis
-  SOURCES analysis/reference.cpp
+  SOURCES analysis/niq.cpp analysis/reference.cpp
   DEPS ldc_lens)
 ldc_library(ldc_hw
   SOURCES hw/coord_modes.cpp hw/coord_modes_mesh.cpp hw/coord_modes_poly.cpp
@@ -34,13 +34,13 @@ ldc_library(ldc_fit
   SOURCES fit/fit_common.cpp fit/fit_mesh.cpp fit/fit_poly.cpp fit/fit_radial.cpp
   DEPS ldc_hw)
 ldc_library(ldc_sim
-  SOURCES sim/hls_model.cpp sim/precision_core.cpp
+  SOURCES sim/hls_model.cpp sim/precision_core.cpp sim/tone_model.cpp
   DEPS ldc_hw)
 ldc_library(ldc_artifacts
   SOURCES artifacts/core_file.cpp artifacts/rom_files.cpp
   DEPS ldc_fit ldc_sim)
 ldc_library(ldc_flows
-  SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/vectors.cpp
+  SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/tone_rom.cpp flows/vectors.cpp
   DEPS ldc_artifacts ldc_analysis)
 
 # Everything the host offers, for the layers above (calib, rtl_model, the CLI).
