@@ -9,6 +9,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "calib/line_residuals.h"
+#include "calib/radial_center.h"
 #include "host/util/error.h"
 #include "host/util/stats.h"
 #include "host/util/timing.h"
@@ -67,36 +69,7 @@ int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const VoRadia
   return removed;
 }
 
-nlohmann::json family_json(const FamilyResiduals& f, bool detail) {
-  nlohmann::json j = {
-      {"count", f.all.count}, {"max", f.all.max}, {"mean", f.all.mean}, {"rms", f.all.rms}};
-  if (detail) {
-    nlohmann::json lines = nlohmann::json::array();
-    for (const auto& l : f.lines) {
-      lines.push_back({{"index", l.index},
-                       {"count", l.stats.count},
-                       {"max", l.stats.max},
-                       {"mean", l.stats.mean},
-                       {"rms", l.stats.rms}});
-    }
-    nlohmann::json pts = nlohmann::json::array();
-    for (const auto& p : f.points) pts.push_back({p.radius, p.residual});
-    j["lines"] = std::move(lines);
-    j["radius_residual"] = std::move(pts);
-  }
-  return j;
-}
-
-nlohmann::json residuals_json(const Residuals& r, bool detail) {
-  return {{"horizontal", family_json(r.horizontal, detail)},
-          {"vertical", family_json(r.vertical, detail)}};
-}
-
 }  // namespace
-
-nlohmann::json residual_summary_json(const Residuals& residuals) {
-  return residuals_json(residuals, false);
-}
 
 nlohmann::json dots_options_json(const DotsCalibrationOptions& o) {
   return {
@@ -229,8 +202,8 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
       {"forward", out.fit.model.forward},
       {"forward_max_error_px", out.fit.forward_max_error},
       {"residuals_px",
-       {{"before", residual_summary_json(out.before)},
-        {"after", residual_summary_json(out.after)}}},
+       {{"before", residuals_json(out.before, false)},
+        {"after", residuals_json(out.after, false)}}},
   };
   return out;
 }

@@ -9,6 +9,7 @@
 
 #include "calib/dots_detect.h"
 #include "calib/line_grouping.h"
+#include "calib/radial_center.h"
 #include "calib/radial_fit.h"
 #include "host/lens/lens_model.h"
 
@@ -73,9 +74,6 @@ DotsCalibration calibrate_dots_file(const std::string& path,
 
 /// The options as JSON (the "settings" of reports and provenance).
 nlohmann::json dots_options_json(const DotsCalibrationOptions& options);
-
-/// Summary of residuals (max / mean / RMS / count per family) as JSON.
-nlohmann::json residual_summary_json(const Residuals& residuals);
 
 /// Full report: detection, grouping, centre, coefficients (backward and forward), residuals
 /// before/after per family, per line and per dot (radius, residual), timings.

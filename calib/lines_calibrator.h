@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Single line-grid image -> radial lens model (S.-B. Cho's template of straight, parallel,
-// perpendicular lines).
+// perpendicular lines): the driver (extraction, initial guess, refinement, outlier passes) and
+// its report.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,131 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "calib/cho_model.h"
 #include "calib/line_grouping.h"
+#include "calib/line_residuals.h"
 #include "calib/lines_extract.h"
-#include "calib/radial_fit.h"
+#include "calib/lines_fit.h"
 #include "host/lens/lens_model.h"
 
 namespace ldc {
-
-/// Cho's radial model in pixel units: r_d = r_u (1 + k1 r_u^2 + k2 r_u^4), radii measured from
-/// the centre of distortion. It maps undistorted to distorted points, i.e. it is the ldc kRadial
-/// model {1, 0, k1, 0, k2} with MapDirection::kUndistortedToDistorted (cho_to_lens).
-struct ChoModel {
-  cv::Point2d center;
-  double k1 = 0, k2 = 0;
-};
-
-/// r_d for an undistorted radius.
-double cho_distort_radius(const ChoModel& model, double r_u);
-/// r_u with cho_distort_radius(model, r_u) = r_d, by Newton's method; false if it does not
-/// converge or the model folds (d r_d / d r_u <= 0) before r_d.
-bool cho_undistort_radius(const ChoModel& model, double r_d, double* r_u);
-/// Distorted position of an undistorted point (absolute px).
-cv::Point2d cho_distort(const ChoModel& model, const cv::Point2d& undistorted);
-/// Undistorted position of a distorted point; false where cho_undistort_radius fails.
-bool cho_undistort(const ChoModel& model, const cv::Point2d& distorted, cv::Point2d* undistorted);
-
-/// The model as an ldc lens: kRadial, radial = {1, 0, k1, 0, k2}, kUndistortedToDistorted.
-LensModel cho_to_lens(const ChoModel& model, int image_width, int image_height);
-
-/// Result of the linear initial guess.
-struct SlopeGuess {
-  ChoModel model;                ///< k1, k2 converted to Cho's form about the given centre
-  std::vector<double> division;  ///< the correction r_u = r_d (1 + sum_j d_j r_d^(2j)), j = 1..3
-  int equations = 0;             ///< tangent-slope equations used
-};
-
-/// Linear closed-form initial guess from tangent slopes. Every line's polynomial (lines_extract)
-/// gives the tangent slope m at its points. At the point of a distorted line nearest the centre
-/// the tangent is parallel to the undistorted line (radial distortion is symmetric about the
-/// perpendicular from the centre), so that slope M is the ideal line's. A correction
-/// p_u = p_d g(r_d), g = 1 + d1 r_d^2 + d2 r_d^4 + d3 r_d^6, keeps the slope M along the whole
-/// line iff (m - M) g + (y - M x) dg/dx = 0 (x, y relative to the centre, dg/dx along the line):
-/// one linear equation in (d1, d2, d3) per point. They are solved by least squares over both
-/// families and converted to Cho's (k1, k2) by a linear fit of r_d / r_u - 1 = k1 r_u^2 + k2 r_u^4
-/// for r_d in [0, max_radius]. Throws ldc::Error(kModel) when the equations are degenerate
-/// (fewer than 2 curved lines).
-SlopeGuess initial_guess_from_slopes(const GroupedLines& lines, const cv::Point2d& center,
-                                     double max_radius);
-
-/// One base point of the parallel/perpendicular objective: the crossing of horizontal line
-/// `row` with vertical line `col`, with the positions either side of it on each line
-/// ("left/right" on the horizontal line, "up/down" on the vertical line).
-struct BasePoint {
-  int row = 0, col = 0;
-  cv::Point2d base;
-  cv::Point2d left, right;
-  cv::Point2d up, down;
-};
-
-/// Base points of grouped lines: every crossing of a horizontal and a vertical line (found on the
-/// lines' polynomials) whose up/down/left/right positions, offset_px away along the running
-/// coordinate, lie within both lines' extents.
-std::vector<BasePoint> base_points_from_lines(const GroupedLines& lines, double offset_px);
-
-/// Objective (a), the straight-line objective: the sum over lines of the squared distances of the
-/// corrected points from their best-fit (total least squares) lines, divided by the number of
-/// points and by the squared scale change of the correction (RMS radius corrected / distorted),
-/// so that shrinking the image cannot lower it. px^2. `invalid` (optional) counts the points the
-/// model cannot correct (they are left out).
-double straightness_objective(const GroupedLines& lines, const ChoModel& model,
-                              int* invalid = nullptr);
-
-/// Value of objective (b).
-struct ParallelPerpendicular {
-  double e = 0;  ///< (e1 + e2) / 2
-  /// Parallelism: mean over the two families of lambda_min of the mean outer product of the unit
-  /// chord directions (= mean sin^2 from the family's direction).
-  double e1 = 0;
-  double e2 = 0;    ///< perpendicularity: mean over base points of cos^2 between the two chords
-  int invalid = 0;  ///< base points the model cannot correct (left out)
-};
-
-/// Objective (b), Cho's parallel/perpendicular objective E = (E1 + E2) / 2 on the corrected
-/// chords right - left (horizontal line) and down - up (vertical line) of every base point.
-ParallelPerpendicular parallel_perpendicular_objective(const std::vector<BasePoint>& points,
-                                                       const ChoModel& model);
-
-/// The two refinement objectives.
-enum class LinesObjective { kStraightness, kParallelPerpendicular };
-
-/// "straight" / "parallel" (the CLI and JSON spelling); parse_lines_objective throws kUsage.
-std::string lines_objective_name(LinesObjective objective);
-LinesObjective parse_lines_objective(const std::string& name);
-
-/// Options of the Nelder-Mead refinement (cv::DownhillSolver).
-struct LinesFitOptions {
-  LinesObjective objective = LinesObjective::kStraightness;
-  bool fit_center = true;      ///< refine the centre too (else it stays at the initial one)
-  int max_evaluations = 4000;  ///< per Nelder-Mead run
-  double tolerance = 1e-10;  ///< simplex size (normalized parameters) and relative objective range
-  int restarts = 4;          ///< re-runs from the best point while they still improve it
-};
-
-/// Result of fit_cho_model.
-struct LinesFit {
-  ChoModel initial;                                   ///< where the refinement started
-  ChoModel model;                                     ///< the refined model
-  double objective_initial = 0, objective_final = 0;  ///< of the chosen objective
-  int evaluations = 0;                                ///< objective evaluations over all runs
-  int runs = 0;                                       ///< Nelder-Mead runs (1 + restarts used)
-};
-
-/// Refines `initial` by Nelder-Mead on the chosen objective: the parameters are k1 R^2, k2 R^4
-/// and (with fit_center) the centre offset / R, R = norm_radius (e.g. the half-diagonal), so the
-/// simplex is well scaled. `lines` feed objective (a), `base_points` objective (b).
-/// Throws ldc::Error(kModel) if the objective cannot be evaluated at the start.
-LinesFit fit_cho_model(const GroupedLines& lines, const std::vector<BasePoint>& base_points,
-                       const ChoModel& initial, double norm_radius,
-                       const LinesFitOptions& options = {});
-
-/// Refuses a model that cannot describe a width x height image: the centre outside the image, or
-/// a model that folds (not monotonic) before the farthest image corner; the message names
-/// `what`, the model and ldc::check_monotonic's largest valid radius. Throws ldc::Error(kModel).
-/// Returns the monotonicity check (over the undistorted radius of the farthest corner).
-MonotonicCheck check_cho_model(const ChoModel& model, int width, int height,
-                               const std::string& what);
 
 /// Everything the line-grid calibration can be told. The defaults work on discorpy's
 /// line_pattern_01.jpg and on rendered grids.

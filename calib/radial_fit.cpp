@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Radial model fitting (Vo et al. 2015): centre of distortion, backward/forward polynomial,
-// residuals.
+// Radial model fitting (Vo et al. 2015): backward/forward polynomial for a given centre, the
+// corrected lines and their residuals, monotonicity.
 #include "calib/radial_fit.h"
 
 #include <Eigen/Dense>
@@ -11,6 +11,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "calib/polyfit.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -73,145 +74,11 @@ std::vector<Parabola> fit_parabolas(const std::vector<GridLine>& lines, bool hor
 
 namespace {
 
-const char* family_name(bool horizontal) {
-  return horizontal ? "horizontal" : "vertical";
-}
-
-// Weighted least squares y ~ sum_k c_k x^k (degree `deg`), x scaled for conditioning.
-std::vector<double> polyfit(const std::vector<double>& x, const std::vector<double>& y,
-                            const std::vector<double>& w, int deg) {
-  const auto n = static_cast<Eigen::Index>(x.size());
-  double scale = 0;
-  for (double v : x) scale = std::max(scale, std::abs(v));
-  scale = scale > 0 ? scale : 1.0;
-  Eigen::MatrixXd a(n, deg + 1);
-  Eigen::VectorXd b(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const auto iu = static_cast<std::size_t>(i);
-    const double sw = std::sqrt(w.empty() ? 1.0 : w[iu]);
-    double p = 1;
-    for (int k = 0; k <= deg; ++k) {
-      a(i, k) = sw * p;
-      p *= x[iu] / scale;
-    }
-    b(i) = sw * y[iu];
-  }
-  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
-  std::vector<double> out(static_cast<std::size_t>(deg) + 1);
-  double s = 1;
-  for (int k = 0; k <= deg; ++k) {
-    out[static_cast<std::size_t>(k)] = c(k) / s;
-    s *= scale;
-  }
-  return out;
-}
-
-double polyval(const std::vector<double>& c, double x) {
-  double v = 0;
-  for (auto it = c.rbegin(); it != c.rend(); ++it) v = v * x + *it;
-  return v;
-}
-
-double polyder(const std::vector<double>& c, double x) {
-  double v = 0;
-  for (std::size_t k = c.size(); k-- > 1;) v = v * x + static_cast<double>(k) * c[k];
-  return v;
-}
-
-// The zero-curvature line of a family: intercept c* and slope b* (relative to the parabolas'
-// origin), from fits of a and b against c. `half_length` is each line's half extent along its
-// running coordinate (the sagitta is a * half_length^2), `points` its number of points.
-void zero_curvature_line(const std::vector<Parabola>& p, const std::vector<double>& half_length,
-                         const std::vector<std::size_t>& points, bool horizontal, double* c_star,
-                         double* b_star) {
-  const std::size_t n = p.size();
-  // The bow of the most curved line, px: below kMinSagitta the image shows no distortion to fit.
-  constexpr double kMinSagitta = 0.1;
-  double sagitta = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    sagitta = std::max(sagitta, std::abs(p[i].a) * half_length[i] * half_length[i]);
-  // a(c) and b(c) over all lines (a is odd-ish in the distance from the centre: a cubic; b
-  // carries the perspective trend: a quadratic), weighted by the precision of a (points x
-  // length^4). The root of a(c) is polished from the linear estimate.
-  std::vector<double> c, a, b, w;
-  for (std::size_t i = 0; i < n; ++i) {
-    c.push_back(p[i].c);
-    a.push_back(p[i].a);
-    b.push_back(p[i].b);
-    w.push_back(std::pow(half_length[i] / half_length[0], 4.0) * static_cast<double>(points[i]));
-  }
-  const std::vector<double> fa = polyfit(c, a, w, 1);
-  if (!(sagitta >= kMinSagitta) || !(std::abs(fa[1]) > 0) || !std::isfinite(fa[0] / fa[1])) {
-    std::ostringstream s;
-    s << "centre of distortion: the " << family_name(horizontal) << " lines are straight to within "
-      << sagitta
-      << " px and their curvature shows no trend across the image (no measurable radial "
-         "distortion)";
-    throw Error(s.str(), Error::kModel);
-  }
-  double root = -fa[0] / fa[1];
-  if (n >= 6) {
-    const std::vector<double> fa3 = polyfit(c, a, w, 3);
-    for (int it = 0; it < 30; ++it) {
-      const double d = polyder(fa3, root);
-      if (!(std::abs(d) > 0)) break;
-      const double step = polyval(fa3, root) / d;
-      root -= step;
-      if (std::abs(step) < 1e-9) break;
-    }
-    if (!std::isfinite(root)) root = -fa[0] / fa[1];
-  }
-  *c_star = root;
-  const std::vector<double> fb = polyfit(c, b, w, n >= 5 ? 2 : 0);
-  *b_star = polyval(fb, *c_star);
-}
-
-std::vector<std::size_t> point_counts(const std::vector<GridLine>& lines) {
-  std::vector<std::size_t> out;
-  for (const auto& l : lines) out.push_back(l.points.size());
-  return out;
-}
-
-std::vector<double> half_lengths(const std::vector<GridLine>& lines, bool horizontal) {
-  std::vector<double> out;
-  for (const auto& l : lines) {
-    double lo = 1e300, hi = -1e300;
-    for (const auto& q : l.points) {
-      const double t = horizontal ? q.x : q.y;
-      lo = std::min(lo, t);
-      hi = std::max(hi, t);
-    }
-    out.push_back(l.points.empty() ? 0.0 : 0.5 * (hi - lo));
-  }
-  return out;
-}
-
-cv::Point2d mean_point(const GroupedLines& lines) {
-  cv::Point2d s(0, 0);
-  double n = 0;
-  for (const auto* f : {&lines.horizontal, &lines.vertical}) {
-    for (const auto& l : *f) {
-      for (const auto& q : l.points) {
-        s += q;
-        n += 1;
-      }
-    }
-  }
-  return n > 0 ? s / n : s;
-}
-
 // Family data relative to the centre.
 struct Family {
   bool horizontal = true;
   const std::vector<GridLine>* lines = nullptr;
 };
-
-inline double run_c(const cv::Point2d& v, bool horizontal) {
-  return horizontal ? v.x : v.y;
-}
-inline double across_c(const cv::Point2d& v, bool horizontal) {
-  return horizontal ? v.y : v.x;
-}
 
 // Ideal lines from the distorted lines (Vo et al.): intercepts equally spaced with the spacing
 // and zero crossing of the central lines' intercepts; slopes from the zero-curvature slope (and,
@@ -278,7 +145,7 @@ std::vector<IdealLine> refined_ideal_lines(const Family& f, const VoRadialModel&
       cv::Point2d u;
       if (!undistort_point(model, q, &u)) continue;
       const cv::Point2d v = u - model.center;
-      const double t = run_c(v, f.horizontal), a = across_c(v, f.horizontal);
+      const double t = line_run(v, f.horizontal), a = line_across(v, f.horizontal);
       s.n += 1;
       s.st += t;
       s.sv += a;
@@ -400,7 +267,8 @@ int solve_backward(const Family* fams, const std::vector<IdealLine>* ideal,
         const double norm = std::hypot(1.0, match->slope);
         for (const auto& q : line.points) {
           const cv::Point2d v = q - center;
-          const double den = across_c(v, f.horizontal) - match->slope * run_c(v, f.horizontal);
+          const double den =
+              line_across(v, f.horizontal) - match->slope * line_run(v, f.horizontal);
           if (den == 0) continue;
           const double t = match->intercept / den;
           if (!(t > 0.5 && t < 2.0)) continue;
@@ -449,58 +317,6 @@ int solve_backward(const Family* fams, const std::vector<IdealLine>* ideal,
 }
 
 }  // namespace
-
-cv::Point2d find_center_coarse(const GroupedLines& lines) {
-  for (bool h : {true, false}) {
-    const auto& f = h ? lines.horizontal : lines.vertical;
-    if (f.size() < 3) {
-      std::ostringstream s;
-      s << "centre of distortion: need at least 3 " << family_name(h) << " lines, found "
-        << f.size();
-      throw Error(s.str(), Error::kModel);
-    }
-  }
-  const cv::Point2d o = mean_point(lines);
-  double ch = 0, bh = 0, cv_ = 0, bv = 0;
-  zero_curvature_line(fit_parabolas(lines.horizontal, true, o),
-                      half_lengths(lines.horizontal, true), point_counts(lines.horizontal), true,
-                      &ch, &bh);
-  zero_curvature_line(fit_parabolas(lines.vertical, false, o), half_lengths(lines.vertical, false),
-                      point_counts(lines.vertical), false, &cv_, &bv);
-  // y = bh x + ch and x = bv y + cv_ (relative to o).
-  const double det = 1.0 - bh * bv;
-  const double x = (bv * ch + cv_) / det;
-  const double y = bh * x + ch;
-  return o + cv::Point2d(x, y);
-}
-
-cv::Point2d find_center_coarse_midpoint(const GroupedLines& lines) {
-  double c[2] = {0, 0}, b[2] = {0, 0};
-  for (bool h : {true, false}) {
-    const auto& f = h ? lines.horizontal : lines.vertical;
-    if (f.size() < 3) {
-      std::ostringstream s;
-      s << "centre of distortion: need at least 3 " << family_name(h) << " lines, found "
-        << f.size();
-      throw Error(s.str(), Error::kModel);
-    }
-    const std::vector<Parabola> p = fit_parabolas(f, h, cv::Point2d(0, 0));
-    std::size_t k = 1;
-    while (k < p.size() && (p[k - 1].a > 0) == (p[k].a > 0)) ++k;
-    if (k == p.size()) {
-      std::ostringstream s;
-      s << "centre of distortion: the curvature of the " << family_name(h)
-        << " lines never changes sign (the centre is not inside the target)";
-      throw Error(s.str(), Error::kModel);
-    }
-    c[h ? 0 : 1] = 0.5 * (p[k - 1].c + p[k].c);
-    b[h ? 0 : 1] = 0.5 * (p[k - 1].b + p[k].b);
-  }
-  // y = b0 x + c0 (horizontal family) and x = b1 y + c1 (vertical family), image coordinates.
-  const double det = 1.0 - b[0] * b[1];
-  const double x = (b[1] * c[0] + c[1]) / det;
-  return {x, b[0] * x + c[0]};
-}
 
 VoRadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, double max_radius,
                        const VoFitOptions& options) {
@@ -552,57 +368,6 @@ VoRadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, dou
   return fit;
 }
 
-Residuals straightness_residuals(const GroupedLines& lines, const cv::Point2d& center) {
-  Residuals out;
-  for (bool h : {true, false}) {
-    const auto& fam = h ? lines.horizontal : lines.vertical;
-    FamilyResiduals& fr = h ? out.horizontal : out.vertical;
-    double sum = 0, sum2 = 0;
-    for (const auto& line : fam) {
-      const auto& pts = line.points;
-      if (pts.size() < 2) continue;
-      double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
-      for (const auto& q : pts) {
-        const cv::Point2d v = q - center;
-        const double t = run_c(v, h), a = across_c(v, h);
-        n += 1;
-        st += t;
-        sv += a;
-        stt += t * t;
-        stv += t * a;
-      }
-      const double dxx = stt - st * st / n;
-      const double m = dxx > 0 ? (stv - st * sv / n) / dxx : 0.0;
-      const double c = (sv - m * st) / n;
-      const double norm = std::hypot(1.0, m);
-      LineResidual lr;
-      lr.index = line.index;
-      double lsum = 0, lsum2 = 0;
-      for (const auto& q : pts) {
-        const cv::Point2d v = q - center;
-        const double r = std::abs(across_c(v, h) - m * run_c(v, h) - c) / norm;
-        fr.points.push_back({std::hypot(v.x, v.y), r});
-        lr.stats.max = std::max(lr.stats.max, r);
-        lsum += r;
-        lsum2 += r * r;
-      }
-      lr.stats.count = static_cast<int>(pts.size());
-      lr.stats.mean = lsum / n;
-      lr.stats.rms = std::sqrt(lsum2 / n);
-      fr.all.max = std::max(fr.all.max, lr.stats.max);
-      fr.all.count += lr.stats.count;
-      sum += lsum;
-      sum2 += lsum2;
-      fr.lines.push_back(lr);
-    }
-    if (fr.all.count > 0) {
-      fr.all.mean = sum / fr.all.count;
-      fr.all.rms = std::sqrt(sum2 / fr.all.count);
-    }
-  }
-  return out;
-}
-
 std::vector<std::vector<double>> corrected_line_residuals(const std::vector<GridLine>& lines,
                                                           bool horizontal,
                                                           const VoRadialModel& model) {
@@ -617,7 +382,7 @@ std::vector<std::vector<double>> corrected_line_residuals(const std::vector<Grid
       if (!undistort_point(model, line.points[i], &u[i])) continue;
       ok[i] = 1;
       const cv::Point2d v = u[i] - model.center;
-      const double t = run_c(v, horizontal), a = across_c(v, horizontal);
+      const double t = line_run(v, horizontal), a = line_across(v, horizontal);
       n += 1;
       st += t;
       sv += a;
@@ -632,7 +397,7 @@ std::vector<std::vector<double>> corrected_line_residuals(const std::vector<Grid
       for (std::size_t i = 0; i < line.points.size(); ++i) {
         if (!ok[i]) continue;
         const cv::Point2d v = u[i] - model.center;
-        r[i] = std::abs(across_c(v, horizontal) - m * run_c(v, horizontal) - c) / norm;
+        r[i] = std::abs(line_across(v, horizontal) - m * line_run(v, horizontal) - c) / norm;
       }
     }
     out.push_back(std::move(r));
@@ -654,52 +419,6 @@ GroupedLines undistort_lines(const GroupedLines& lines, const VoRadialModel& mod
     }
   }
   return out;
-}
-
-cv::Point2d find_center_fine(const GroupedLines& lines, const cv::Point2d& start, double max_radius,
-                             const VoFitOptions& fit_options, const FineCenterOptions& options) {
-  // One refinement is enough to rank candidates (the final fit uses fit_options as given).
-  VoFitOptions quick = fit_options;
-  quick.refine_iterations = std::min(quick.refine_iterations, 1);
-  auto metric = [&](const cv::Point2d& c) {
-    try {
-      const VoRadialFit fit = fit_radial(lines, c, max_radius, quick);
-      const Residuals r = straightness_residuals(undistort_lines(lines, fit.model), c);
-      const double n = r.horizontal.all.count + r.vertical.all.count;
-      if (n <= 0) return std::numeric_limits<double>::infinity();
-      const double s2 = r.horizontal.all.rms * r.horizontal.all.rms * r.horizontal.all.count +
-                        r.vertical.all.rms * r.vertical.all.rms * r.vertical.all.count;
-      return std::sqrt(s2 / n);
-    } catch (const Error&) {
-      return std::numeric_limits<double>::infinity();
-    }
-  };
-  cv::Point2d best = start;
-  double f_best = metric(start);
-  double step = options.step;
-  while (step >= options.min_step) {
-    cv::Point2d cand_best = best;
-    double f_cand = f_best;
-    // Compass search: the four axis neighbours at the current step.
-    for (const cv::Point2d d :
-         {cv::Point2d(1, 0), cv::Point2d(-1, 0), cv::Point2d(0, 1), cv::Point2d(0, -1)}) {
-      const cv::Point2d c = best + d * step;
-      if (std::abs(c.x - start.x) > options.radius || std::abs(c.y - start.y) > options.radius)
-        continue;
-      const double f = metric(c);
-      if (f < f_cand) {
-        f_cand = f;
-        cand_best = c;
-      }
-    }
-    if (f_cand < f_best) {
-      best = cand_best;
-      f_best = f_cand;
-    } else {
-      step *= 0.5;
-    }
-  }
-  return best;
 }
 
 RadialMonotonic check_radial_monotonic(const std::vector<double>& backward, double max_radius) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Radial model fitting (Vo et al. 2015): centre of distortion, backward/forward polynomial,
-// residuals.
+// Radial model fitting (Vo et al. 2015): backward/forward polynomial for a given centre, the
+// corrected lines and their residuals, monotonicity.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calib/line_grouping.h"
+#include "calib/line_residuals.h"
 
 namespace ldc {
 
@@ -34,20 +35,6 @@ bool undistort_point(const VoRadialModel& model, const cv::Point2d& distorted,
 /// Parabolas of the lines of one family about `origin` (see Parabola).
 std::vector<Parabola> fit_parabolas(const std::vector<GridLine>& lines, bool horizontal,
                                     const cv::Point2d& origin);
-
-/// Coarse centre of distortion (Vo et al.): the curvature `a` of the lines' parabolas changes
-/// sign across the centre; in each family the zero-curvature line (its intercept and slope
-/// interpolated linearly in the intercept, from the lines nearest the sign change) passes through
-/// it; the centre is where the two zero-curvature lines cross. Needs >= 3 lines per family;
-/// throws ldc::Error(kModel) otherwise or when a family's curvature has no usable trend.
-cv::Point2d find_center_coarse(const GroupedLines& lines);
-
-/// The coarse centre as discorpy's `find_cod_coarse` defines it (for cross-checking its results):
-/// parabolas about the image origin; in each family the first pair of neighbouring lines whose
-/// curvatures differ in sign gives the zero-curvature line as the mean of their intercepts and
-/// slopes (so it is quantized to about half a line spacing); the centre is where the two cross.
-/// Same errors as find_center_coarse, and kModel when a family's curvature never changes sign.
-cv::Point2d find_center_coarse_midpoint(const GroupedLines& lines);
 
 /// Options of fit_radial.
 struct VoFitOptions {
@@ -88,54 +75,6 @@ struct VoRadialFit {
 /// Throws ldc::Error(kModel) for too few lines or equations.
 VoRadialFit fit_radial(const GroupedLines& lines, const cv::Point2d& center, double max_radius,
                        const VoFitOptions& options = {});
-
-/// Options of find_center_fine.
-struct FineCenterOptions {
-  double radius = 40.0;    ///< search window half-size around the coarse centre, px
-  double step = 8.0;       ///< initial pattern-search step, px
-  double min_step = 0.25;  ///< stop when the step falls below this, px
-};
-
-/// Fine centre: compass search around `start` (step halving from options.step to
-/// options.min_step, within options.radius) minimizing the RMS straightness residual of the
-/// corrected dots, with a fit_radial (one refinement) at every candidate. Returns the best centre.
-cv::Point2d find_center_fine(const GroupedLines& lines, const cv::Point2d& start, double max_radius,
-                             const VoFitOptions& fit_options,
-                             const FineCenterOptions& options = {});
-
-/// Summary statistics of residuals, px.
-struct ResidualStats {
-  int count = 0;
-  double max = 0, mean = 0, rms = 0;
-};
-
-/// Residuals of one line.
-struct LineResidual {
-  int index = 0;
-  ResidualStats stats;
-};
-
-/// One dot's residual and its distance from the centre (radius of the residual plot).
-struct PointResidual {
-  double radius = 0;
-  double residual = 0;
-};
-
-/// Straightness residuals of one family.
-struct FamilyResiduals {
-  ResidualStats all;
-  std::vector<LineResidual> lines;
-  std::vector<PointResidual> points;
-};
-
-/// Straightness residuals of both families.
-struct Residuals {
-  FamilyResiduals horizontal, vertical;
-};
-
-/// Distance of every point from the straight line fitted (least squares) to its line; radius is
-/// measured from `center`.
-Residuals straightness_residuals(const GroupedLines& lines, const cv::Point2d& center);
 
 /// Per-point straightness residual of each line after correction by `model`, in the layout of the
 /// lines' points (NaN where a point cannot be corrected; all NaN for lines of < 2 points).

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "calib/radial_center.h"
 #include "calib/radial_fit.h"
 #include "host/util/error.h"
 
