@@ -37,7 +37,9 @@ ldc_library(ldc_sim
   SOURCES sim/hls_model.cpp sim/precision_core.cpp
   DEPS ldc_hw)
 ldc_library(ldc_artifacts
-  SOURCES artifacts/core_file.cpp artifacts/rom_files.cpp
+  SOURCES artifacts/core_file.cpp artifacts/rom_bin.cpp artifacts/rom_c_header.cpp
+  artifacts/rom_coe.cpp artifacts/rom_files.cpp artifacts/rom_mem.cpp artifacts/rom_mif.cpp
+  artifacts/rom_text.cpp
   DEPS ldc_fit ldc_sim)
 ldc_library(ldc_flows
   SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/vectors.cpp
