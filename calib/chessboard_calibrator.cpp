@@ -182,33 +182,15 @@ Fit run_fit(const std::vector<const ChessboardView*>& views, const ChessboardPat
 }  // namespace
 
 std::string chessboard_model_name(ChessboardModel model) {
-  switch (model) {
-    case ChessboardModel::kBrown:
-      return "brown";
-    case ChessboardModel::kRational:
-      return "rational";
-    case ChessboardModel::kFisheye:
-      return "fisheye";
-  }
-  return "brown";
+  return enum_name(kChessboardModelNames, model);
 }
 
 ChessboardModel parse_chessboard_model(const std::string& name) {
-  const std::string n = lower(name);
-  if (n == "brown") return ChessboardModel::kBrown;
-  if (n == "rational") return ChessboardModel::kRational;
-  if (n == "fisheye") return ChessboardModel::kFisheye;
-  throw Error("unknown chessboard model '" + name + "' (expected brown, rational or fisheye)",
-              Error::kUsage);
+  return enum_from_name(kChessboardModelNames, name, "chessboard model", true);
 }
 
 ChessboardDetector parse_chessboard_detector(const std::string& name) {
-  const std::string n = lower(name);
-  if (n == "auto") return ChessboardDetector::kAuto;
-  if (n == "sb") return ChessboardDetector::kSectorBased;
-  if (n == "classic") return ChessboardDetector::kClassic;
-  throw Error("unknown chessboard detector '" + name + "' (expected auto, sb or classic)",
-              Error::kUsage);
+  return enum_from_name(kChessboardDetectorNames, name, "chessboard detector", true);
 }
 
 cv::Size parse_pattern_size(const std::string& text) {

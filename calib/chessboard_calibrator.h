@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "host/lens/lens_model.h"
+#include "host/util/enum_names.h"
 
 namespace ldc {
 
@@ -18,8 +19,12 @@ enum class ChessboardModel {
   kFisheye,   ///< cv::fisheye, k1..k4 (CALIB_RECOMPUTE_EXTRINSIC | CALIB_FIX_SKEW)
 };
 /// "brown", "rational", "fisheye".
+inline constexpr EnumNames<ChessboardModel, 3> kChessboardModelNames{
+    {{ChessboardModel::kBrown, "brown"},
+     {ChessboardModel::kRational, "rational"},
+     {ChessboardModel::kFisheye, "fisheye"}}};
 std::string chessboard_model_name(ChessboardModel model);
-/// Inverse of chessboard_model_name; ldc::Error(kUsage) otherwise.
+/// Inverse of chessboard_model_name (case ignored); ldc::Error(kUsage) otherwise.
 ChessboardModel parse_chessboard_model(const std::string& name);
 
 /// The board: cols x rows *inner* corners (OpenCV's patternSize) and the square side in the
@@ -39,7 +44,12 @@ cv::Size parse_pattern_size(const std::string& text);
 /// 0.4 of the smallest corner spacing (half-size 2..11 px). See docs/calib-chessboard.md for why
 /// SB corners are refined.
 enum class ChessboardDetector { kAuto, kSectorBased, kClassic };
-/// Inverse of "auto" / "sb" / "classic"; ldc::Error(kUsage) otherwise.
+/// The CLI spelling of each detector.
+inline constexpr EnumNames<ChessboardDetector, 3> kChessboardDetectorNames{
+    {{ChessboardDetector::kAuto, "auto"},
+     {ChessboardDetector::kSectorBased, "sb"},
+     {ChessboardDetector::kClassic, "classic"}}};
+/// Inverse of "auto" / "sb" / "classic" (case ignored); ldc::Error(kUsage) otherwise.
 ChessboardDetector parse_chessboard_detector(const std::string& name);
 
 /// Detection result for one image.

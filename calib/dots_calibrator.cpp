@@ -6,12 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "calib/line_residuals.h"
 #include "calib/radial_center.h"
 #include "host/util/error.h"
+#include "host/util/image_io.h"
 #include "host/util/stats.h"
 #include "host/util/timing.h"
 
@@ -19,18 +19,6 @@ namespace ldc {
 namespace {
 
 using Clock = SteadyClock;
-
-const char* polarity_text(DotPolarity p) {
-  switch (p) {
-    case DotPolarity::kDark:
-      return "dark";
-    case DotPolarity::kBright:
-      return "bright";
-    case DotPolarity::kAuto:
-      break;
-  }
-  return "auto";
-}
 
 // Removes the dots whose corrected residual is an outlier of its family; returns how many.
 int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const VoRadialModel& model,
@@ -74,7 +62,7 @@ int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const VoRadia
 nlohmann::json dots_options_json(const DotsCalibrationOptions& o) {
   return {
       {"detect",
-       {{"polarity", polarity_text(o.detect.polarity)},
+       {{"polarity", dot_polarity_name(o.detect.polarity)},
         {"background_sigma", o.detect.background_sigma},
         {"valid_background_fraction", o.detect.valid_background_fraction},
         {"max_shading", o.detect.max_shading},
@@ -210,15 +198,7 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
 
 DotsCalibration calibrate_dots_file(const std::string& path,
                                     const DotsCalibrationOptions& options) {
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception& e) {
-    throw Error(path + ": cannot read the image (" + e.what() + ")", Error::kInput);
-  }
-  if (image.empty())
-    throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
-  return calibrate_dots(image, options, path);
+  return calibrate_dots(read_gray_image(path), options, path);
 }
 
 nlohmann::json dots_report(const DotsCalibration& c, const DotsCalibrationOptions& options) {
@@ -237,7 +217,7 @@ nlohmann::json dots_report(const DotsCalibration& c, const DotsCalibrationOption
           {"size", d.rejected_size},
           {"shape", d.rejected_shape},
           {"misplaced", d.rejected_misplaced}}},
-        {"polarity", polarity_text(d.polarity)},
+        {"polarity", dot_polarity_name(d.polarity)},
         {"threshold", d.threshold},
         {"threshold_from_otsu", d.otsu},
         {"background",

@@ -1,33 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// Dot-target detection: background normalization, binarization, dot selection, sub-pixel centroids.
+// Dot-target detection: binarization against the background, dot selection, sub-pixel centroids.
 #pragma once
 
-#include <algorithm>
-#include <cmath>
-#include <cstddef>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
+#include "calib/dots_background.h"
+#include "calib/point_index.h"
+
 namespace ldc {
-
-/// Which way the dots differ from the background.
-enum class DotPolarity { kAuto, kDark, kBright };
-
-/// How a background is estimated: optionally a grey closing (dark dots) or opening (bright dots)
-/// that erases the dots, then a Gaussian low-pass; both on a copy reduced by an integer factor.
-struct BackgroundSpec {
-  int factor = 1;       ///< reduction factor (exact integer area averaging)
-  int closing = 0;      ///< closing/opening square size in reduced px; 0 = none
-  double sigma = 20.0;  ///< Gaussian sigma, full-resolution px
-  DotPolarity polarity = DotPolarity::kDark;  ///< which way the closing goes (kAuto = none)
-
-  /// A plain low-pass of sigma `sigma` (factor about sigma / 4, no closing).
-  static BackgroundSpec low_pass(double sigma);
-  /// Follows illumination at the scale of the dot pitch: closing a little larger than the dot
-  /// diameter, then a low-pass of half a pitch.
-  static BackgroundSpec dot_scale(double dot_diameter, double pitch, DotPolarity polarity);
-};
 
 /// Options of detect_dots. The defaults work on the discorpy sample images without tuning.
 struct DotDetectOptions {
@@ -85,87 +67,6 @@ struct DotDetection {
   /// One line for error messages: where the detector looked and with which threshold.
   std::string describe() const;
 };
-
-/// Uniform-grid spatial index of points for neighbour queries (dot grids are nearly uniform, so a
-/// cell of about one pitch holds about one point).
-class PointIndex {
- public:
-  /// Indexes `points` (kept by reference: they must outlive the index) with square cells of
-  /// `cell` px (> 0).
-  PointIndex(const std::vector<cv::Point2d>& points, double cell);
-  /// Index of the point nearest `p` within `radius`, excluding `exclude`; -1 if none.
-  int nearest(const cv::Point2d& p, double radius, int exclude = -1) const;
-  /// Indices of all points within `radius` of `p`.
-  std::vector<int> within(const cv::Point2d& p, double radius) const;
-  /// Calls fn(index) for every point within `radius` of `p` (no allocation).
-  template <typename Fn>
-  void for_each_within(const cv::Point2d& p, double radius, Fn&& fn) const;
-
- private:
-  const std::vector<cv::Point2d>& points_;
-  double cell_;
-  double x0_ = 0, y0_ = 0;
-  int cols_ = 0, rows_ = 0;
-  std::vector<int> start_;  ///< CSR: cell k holds order_[start_[k] .. start_[k + 1])
-  std::vector<int> order_;
-};
-
-template <typename Fn>
-void PointIndex::for_each_within(const cv::Point2d& p, double radius, Fn&& fn) const {
-  if (order_.empty()) return;
-  const int cx0 = std::max(0, static_cast<int>(std::floor((p.x - radius - x0_) / cell_)));
-  const int cy0 = std::max(0, static_cast<int>(std::floor((p.y - radius - y0_) / cell_)));
-  const int cx1 = std::min(cols_ - 1, static_cast<int>(std::floor((p.x + radius - x0_) / cell_)));
-  const int cy1 = std::min(rows_ - 1, static_cast<int>(std::floor((p.y + radius - y0_) / cell_)));
-  const double r2 = radius * radius;
-  for (int cy = cy0; cy <= cy1; ++cy) {
-    for (int cx = cx0; cx <= cx1; ++cx) {
-      const auto k = static_cast<std::size_t>(cy * cols_ + cx);
-      for (int j = start_[k]; j < start_[k + 1]; ++j) {
-        const int i = order_[static_cast<std::size_t>(j)];
-        const cv::Point2d d = points_[static_cast<std::size_t>(i)] - p;
-        if (d.dot(d) <= r2) fn(i);
-      }
-    }
-  }
-}
-
-/// Smooth background of an image, stored reduced and looked up bilinearly at full resolution.
-/// Never holds a full-resolution copy (large fresh buffers cost more than the arithmetic).
-class Background {
- public:
-  /// `gray`: one channel, 8-bit, 16-bit or float.
-  Background(const cv::Mat& gray, const BackgroundSpec& spec);
-  /// Background at full-resolution row `y`, all columns, into out[0 .. width).
-  void row(int y, float* out) const;
-  /// Background at one full-resolution pixel.
-  double at(double x, double y) const;
-  /// 99th percentile of the background (the bright level the valid fraction refers to).
-  double bright() const { return bright_; }
-
- private:
-  cv::Mat small_;  ///< CV_32F, reduced
-  int factor_ = 1;
-  int width_ = 0, height_ = 0;
-  double bright_ = 0;
-  std::vector<int> col_index_;     ///< per full-res column: left reduced column
-  std::vector<float> col_weight_;  ///< per full-res column: weight of the right reduced column
-};
-
-/// Contrast image of `gray`: |1 - gray / background| with the sign chosen by `polarity` (dots
-/// positive), clamped to [0, 1], 0 where the background is below valid_background_fraction of
-/// its bright level. Full resolution, CV_32F: for inspection and tests (detect_dots works on the
-/// fly without it). With kAuto the polarity is chosen from the tails of gray / background and
-/// stored in `resolved`.
-cv::Mat normalize_background(const cv::Mat& gray, const BackgroundSpec& spec, DotPolarity polarity,
-                             double valid_background_fraction, DotPolarity* resolved = nullptr);
-
-/// Otsu's threshold of a histogram whose bin b covers values around (b + 0.5) * bin_width;
-/// returns a value between bins (bin_width * boundary). 0 for an empty histogram.
-double otsu_threshold(const std::vector<double>& histogram, double bin_width);
-
-/// Median nearest-neighbour distance of the points (0 for fewer than 2 points).
-double median_nearest_distance(const std::vector<cv::Point2d>& points);
 
 /// Finds the dots of a dot-pattern image: one channel (three or four are converted to grey), 8-bit,
 /// 16-bit or float (other depths are converted to float). Never throws for a poor image: a blank

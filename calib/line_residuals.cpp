@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace ldc {
 namespace {
@@ -85,6 +86,17 @@ Residuals straightness_residuals(const GroupedLines& lines, const cv::Point2d& c
 nlohmann::json residuals_json(const Residuals& r, bool detail) {
   return {{"horizontal", family_json(r.horizontal, detail)},
           {"vertical", family_json(r.vertical, detail)}};
+}
+
+std::string describe_residuals(const Residuals& r, const char* unit, int digits) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "horizontal max %.3f mean %.*f rms %.*f px (%d %s) | vertical max %.3f mean %.*f "
+                "rms %.*f px (%d %s)",
+                r.horizontal.all.max, digits, r.horizontal.all.mean, digits, r.horizontal.all.rms,
+                r.horizontal.all.count, unit, r.vertical.all.max, digits, r.vertical.all.mean,
+                digits, r.vertical.all.rms, r.vertical.all.count, unit);
+  return buf;
 }
 
 }  // namespace ldc

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "calib/line_grouping.h"
@@ -61,5 +62,9 @@ Residuals straightness_residuals(const GroupedLines& lines, const cv::Point2d& c
 /// The residuals as JSON: per family {count, max, mean, rms}; with `detail` also "lines" (index,
 /// count, max, mean, rms per line) and "radius_residual" ([radius, residual] per point).
 nlohmann::json residuals_json(const Residuals& residuals, bool detail);
+
+/// One-line summary for the terminal: "horizontal max M mean A rms R px (N <unit>) | vertical
+/// ..."; max with 3 decimals, mean and rms with `digits`.
+std::string describe_residuals(const Residuals& residuals, const char* unit, int digits);
 
 }  // namespace ldc

@@ -9,12 +9,12 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "calib/radial_center.h"
 #include "calib/radial_fit.h"
 #include "host/util/error.h"
+#include "host/util/image_io.h"
 #include "host/util/stats.h"
 #include "host/util/timing.h"
 
@@ -316,15 +316,7 @@ LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOpt
 
 LinesCalibration calibrate_lines_file(const std::string& path,
                                       const LinesCalibrationOptions& options) {
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception& e) {
-    throw Error(path + ": cannot read the image (" + e.what() + ")", Error::kInput);
-  }
-  if (image.empty())
-    throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
-  return calibrate_lines(image, options, path);
+  return calibrate_lines(read_gray_image(path), options, path);
 }
 
 nlohmann::json lines_report(const LinesCalibration& c, const LinesCalibrationOptions& options) {

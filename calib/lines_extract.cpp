@@ -67,15 +67,11 @@ LinePoly fit_line_poly(const std::vector<cv::Point2d>& points, bool horizontal, 
 }
 
 std::string line_polarity_name(LinePolarity polarity) {
-  switch (polarity) {
-    case LinePolarity::kDark:
-      return "dark";
-    case LinePolarity::kBright:
-      return "bright";
-    case LinePolarity::kAuto:
-      break;
-  }
-  return "auto";
+  return enum_name(kLinePolarityNames, polarity);
+}
+
+LinePolarity line_polarity_from_name(const std::string& name) {
+  return enum_from_name(kLinePolarityNames, name, "polarity");
 }
 
 std::string LineExtraction::describe() const {

@@ -7,11 +7,16 @@
 #include <vector>
 
 #include "calib/line_grouping.h"
+#include "host/util/enum_names.h"
 
 namespace ldc {
 
 /// Whether the lines are darker or brighter than the background.
 enum class LinePolarity { kAuto, kDark, kBright };
+/// The CLI and JSON spelling of each polarity.
+inline constexpr EnumNames<LinePolarity, 3> kLinePolarityNames{{{LinePolarity::kAuto, "auto"},
+                                                                {LinePolarity::kDark, "dark"},
+                                                                {LinePolarity::kBright, "bright"}}};
 
 /// A smooth curve through one line's points: horizontal lines y = f(x), vertical lines x = f(y),
 /// f a least-squares polynomial in t = (s - s_mid) / s_half (s = x or y), so it is well
@@ -94,5 +99,7 @@ LineExtraction extract_lines(const cv::Mat& image, const LineExtractOptions& opt
 
 /// "dark" / "bright" / "auto".
 std::string line_polarity_name(LinePolarity polarity);
+/// Inverse of line_polarity_name; ldc::Error(kUsage) otherwise.
+LinePolarity line_polarity_from_name(const std::string& name);
 
 }  // namespace ldc

@@ -325,13 +325,11 @@ ParallelPerpendicular parallel_perpendicular_objective(const std::vector<BasePoi
 }
 
 std::string lines_objective_name(LinesObjective objective) {
-  return objective == LinesObjective::kStraightness ? "straight" : "parallel";
+  return enum_name(kLinesObjectiveNames, objective);
 }
 
 LinesObjective parse_lines_objective(const std::string& name) {
-  if (name == "straight") return LinesObjective::kStraightness;
-  if (name == "parallel") return LinesObjective::kParallelPerpendicular;
-  throw Error("--objective must be straight or parallel, not '" + name + "'", Error::kUsage);
+  return enum_from_name(kLinesObjectiveNames, name, "objective");
 }
 
 LinesFit fit_cho_model(const GroupedLines& lines, const std::vector<BasePoint>& base_points,

@@ -9,6 +9,7 @@
 
 #include "calib/cho_model.h"
 #include "calib/line_grouping.h"
+#include "host/util/enum_names.h"
 
 namespace ldc {
 
@@ -75,6 +76,10 @@ ParallelPerpendicular parallel_perpendicular_objective(const std::vector<BasePoi
 
 /// The two refinement objectives.
 enum class LinesObjective { kStraightness, kParallelPerpendicular };
+/// The CLI and JSON spelling of each objective.
+inline constexpr EnumNames<LinesObjective, 2> kLinesObjectiveNames{
+    {{LinesObjective::kStraightness, "straight"},
+     {LinesObjective::kParallelPerpendicular, "parallel"}}};
 
 /// "straight" / "parallel" (the CLI and JSON spelling); parse_lines_objective throws kUsage.
 std::string lines_objective_name(LinesObjective objective);

@@ -29,6 +29,6 @@ struct OverlayContent {
 /// "residuals x<scale>" printed on it. Sizes of marks and text follow the image size.
 cv::Mat draw_residual_overlay(const cv::Mat& image, const OverlayContent& content);
 
-// Images are written with ldc::write_image (host/image_io.h): atomic, ldc::Error on failure.
+// Images are written with ldc::write_image (host/util/image_io.h): atomic, ldc::Error on failure.
 
 }  // namespace ldc

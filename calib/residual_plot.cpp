@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "host/util/chart.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
 
@@ -16,53 +17,30 @@ namespace {
 
 const cv::Scalar kBlack(0, 0, 0), kGrid(225, 225, 225), kDot(180, 90, 20), kMax(40, 40, 200),
     kMean(40, 150, 40);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
-
-// A "nice" tick step (1, 2 or 5 times a power of ten) giving about `target` intervals.
-double nice_step(double range, int target) {
-  const double raw = range / std::max(1, target);
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10.0 * p;
-}
-
-std::string fmt(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  return buf;
-}
-
-int decimals_for(double step) {
-  return step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
-}
 
 void draw_panel(cv::Mat& img, const cv::Rect& area, const FamilyResiduals& fam,
                 const std::string& name, double ymax, double xmax) {
   const int left = 80, right = 20, top = 34, bottom = 46;
   const cv::Rect plot(area.x + left, area.y + top, area.width - left - right,
                       area.height - top - bottom);
-  const double xstep = nice_step(xmax, 8), ystep = nice_step(ymax, 5);
+  const double xstep = chart_nice_step(xmax, 8), ystep = chart_nice_step(ymax, 5);
   auto px = [&](double r) { return plot.x + static_cast<int>(std::lround(r / xmax * plot.width)); };
   auto py = [&](double v) {
     return plot.y + plot.height - static_cast<int>(std::lround(v / ymax * plot.height));
   };
   for (double x = 0; x <= xmax + 1e-9; x += xstep) {
     cv::line(img, {px(x), plot.y}, {px(x), plot.y + plot.height}, kGrid, 1);
-    const std::string t = fmt(x, decimals_for(xstep));
-    int base = 0;
-    const cv::Size ts = cv::getTextSize(t, kFont, 0.45, 1, &base);
-    cv::putText(img, t, {px(x) - ts.width / 2, plot.y + plot.height + 18}, kFont, 0.45, kBlack, 1,
-                cv::LINE_AA);
+    const std::string t = chart_number(x, chart_decimals(xstep));
+    const cv::Size ts = chart_text_size(t, 0.45);
+    chart_text(img, t, {px(x) - ts.width / 2, plot.y + plot.height + 18}, 0.45, kBlack, 1,
+               cv::LINE_AA);
   }
   for (double y = 0; y <= ymax + 1e-12; y += ystep) {
     cv::line(img, {plot.x, py(y)}, {plot.x + plot.width, py(y)}, kGrid, 1);
-    const std::string t = fmt(y, decimals_for(ystep));
-    int base = 0;
-    const cv::Size ts = cv::getTextSize(t, kFont, 0.45, 1, &base);
-    cv::putText(img, t, {plot.x - ts.width - 6, py(y) + ts.height / 2}, kFont, 0.45, kBlack, 1,
-                cv::LINE_AA);
+    const std::string t = chart_number(y, chart_decimals(ystep));
+    const cv::Size ts = chart_text_size(t, 0.45);
+    chart_text(img, t, {plot.x - ts.width - 6, py(y) + ts.height / 2}, 0.45, kBlack, 1,
+               cv::LINE_AA);
   }
   for (const auto& p : fam.points) {
     const double v = std::min(p.residual, ymax);
@@ -77,14 +55,14 @@ void draw_panel(cv::Mat& img, const cv::Rect& area, const FamilyResiduals& fam,
   cv::rectangle(img, plot, kBlack, 1);
   const std::string caption = name + " lines: " + std::to_string(fam.lines.size()) + " lines, " +
                               std::to_string(fam.all.count) + " dots; residual max " +
-                              fmt(fam.all.max, 3) + " (red), mean " + fmt(fam.all.mean, 3) +
-                              " (green), rms " + fmt(fam.all.rms, 3) + " px";
-  cv::putText(img, caption, {plot.x, area.y + 22}, kFont, 0.5, kBlack, 1, cv::LINE_AA);
-  cv::putText(img, "radius from the centre of distortion (px)",
-              {plot.x + plot.width / 2 - 170, area.y + area.height - 8}, kFont, 0.45, kBlack, 1,
-              cv::LINE_AA);
-  cv::putText(img, "px", {area.x + 8, plot.y + plot.height / 2}, kFont, 0.45, kBlack, 1,
-              cv::LINE_AA);
+                              chart_number(fam.all.max, 3) + " (red), mean " +
+                              chart_number(fam.all.mean, 3) + " (green), rms " +
+                              chart_number(fam.all.rms, 3) + " px";
+  chart_text(img, caption, {plot.x, area.y + 22}, 0.5, kBlack, 1, cv::LINE_AA);
+  chart_text(img, "radius from the centre of distortion (px)",
+             {plot.x + plot.width / 2 - 170, area.y + area.height - 8}, 0.45, kBlack, 1,
+             cv::LINE_AA);
+  chart_text(img, "px", {area.x + 8, plot.y + plot.height / 2}, 0.45, kBlack, 1, cv::LINE_AA);
 }
 
 }  // namespace
@@ -105,7 +83,7 @@ cv::Mat render_residual_plot(const Residuals& residuals, const std::string& titl
     }
     xmax = xmax > 0 ? xmax * 1.02 : 1.0;
   }
-  cv::putText(img, title, {20, 28}, kFont, 0.7, kBlack, 2, cv::LINE_AA);
+  chart_text(img, title, {20, 28}, 0.7, kBlack, 2, cv::LINE_AA);
   draw_panel(img, {0, title_h, w, ph}, residuals.horizontal, "horizontal", ymax, xmax);
   draw_panel(img, {0, title_h + ph, w, ph}, residuals.vertical, "vertical", ymax, xmax);
   return img;

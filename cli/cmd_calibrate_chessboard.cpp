@@ -92,9 +92,11 @@ void add_calibrate_chessboard_command(CLI::App& calibrate) {
   cmd->add_option("--square", a->square, "Square side (any unit; sets the unit of the poses)")
       ->capture_default_str();
   cmd->add_option("--model", a->model, "brown (k1 k2 p1 p2 k3) | rational (k1..k6) | fisheye")
+      ->check(CLI::IsMember(enum_names(kChessboardModelNames), CLI::ignore_case))
       ->capture_default_str();
   cmd->add_option("--detector", a->detector,
                   "auto (findChessboardCornersSB, else classic) | sb | classic")
+      ->check(CLI::IsMember(enum_names(kChessboardDetectorNames), CLI::ignore_case))
       ->capture_default_str();
   auto* images = cmd->add_option("--images", a->images, "View image files")->expected(1, -1);
   auto* dir = cmd->add_option("--images-dir", a->images_dir,

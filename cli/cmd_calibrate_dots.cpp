@@ -26,24 +26,12 @@ struct DotsArgs {
   DotsCalibrationOptions opt;
 };
 
-DotPolarity parse_polarity(const std::string& s) {
-  if (s == "auto") return DotPolarity::kAuto;
-  if (s == "dark") return DotPolarity::kDark;
-  if (s == "bright") return DotPolarity::kBright;
-  throw Error("--polarity must be auto, dark or bright, not '" + s + "'", Error::kUsage);
-}
-
 void print_family(const char* label, const Residuals& r) {
-  std::printf(
-      "%s horizontal max %.3f mean %.3f rms %.3f px (%d dots) | vertical max %.3f mean %.3f rms "
-      "%.3f px (%d dots)\n",
-      label, r.horizontal.all.max, r.horizontal.all.mean, r.horizontal.all.rms,
-      r.horizontal.all.count, r.vertical.all.max, r.vertical.all.mean, r.vertical.all.rms,
-      r.vertical.all.count);
+  std::printf("%s %s\n", label, describe_residuals(r, "dots", 3).c_str());
 }
 
 void run(DotsArgs& a) {
-  a.opt.detect.polarity = parse_polarity(a.polarity);
+  a.opt.detect.polarity = dot_polarity_from_name(a.polarity);
   if (a.opt.fit.num_coef < 1 || a.opt.fit.num_coef > 12)
     throw Error("--num-coef must be 1..12", Error::kUsage);
   const DotsCalibration c = calibrate_dots_file(a.image, a.opt);
@@ -134,7 +122,9 @@ void add_calibrate_dots_command(CLI::App& calibrate) {
   cmd->add_option("--threshold", o.detect.threshold,
                   "Dot contrast threshold in (0,1) (|1 - image/background|); 0 = Otsu")
       ->capture_default_str();
-  cmd->add_option("--polarity", a->polarity, "auto | dark | bright dots")->capture_default_str();
+  cmd->add_option("--polarity", a->polarity, "auto | dark | bright dots")
+      ->check(CLI::IsMember(enum_names(kDotPolarityNames)))
+      ->capture_default_str();
   cmd->add_option("--background-sigma", o.detect.background_sigma,
                   "Plain low-pass background sigma, px (0 = automatic, pitch scale)")
       ->capture_default_str();

@@ -27,24 +27,12 @@ struct LinesArgs {
   LinesCalibrationOptions opt;
 };
 
-LinePolarity parse_polarity(const std::string& s) {
-  if (s == "auto") return LinePolarity::kAuto;
-  if (s == "dark") return LinePolarity::kDark;
-  if (s == "bright") return LinePolarity::kBright;
-  throw Error("--polarity must be auto, dark or bright, not '" + s + "'", Error::kUsage);
-}
-
 void print_residuals(const char* label, const Residuals& r) {
-  std::printf(
-      "%s horizontal max %.3f mean %.4f rms %.4f px (%d points) | vertical max %.3f mean %.4f rms "
-      "%.4f px (%d points)\n",
-      label, r.horizontal.all.max, r.horizontal.all.mean, r.horizontal.all.rms,
-      r.horizontal.all.count, r.vertical.all.max, r.vertical.all.mean, r.vertical.all.rms,
-      r.vertical.all.count);
+  std::printf("%s %s\n", label, describe_residuals(r, "points", 4).c_str());
 }
 
 void run(LinesArgs& a) {
-  a.opt.extract.polarity = parse_polarity(a.polarity);
+  a.opt.extract.polarity = line_polarity_from_name(a.polarity);
   a.opt.fit.objective = parse_lines_objective(a.objective);
   a.opt.fit.fit_center = !a.fix_center;
   if (a.fix_center && !a.opt.center) throw Error("--fix-center needs --center X,Y", Error::kUsage);
@@ -108,6 +96,7 @@ void add_calibrate_lines_command(CLI::App& calibrate) {
   cmd->add_option("--objective", a->objective,
                   "straight (sum of squared distances from best-fit lines) | parallel (Cho's E = "
                   "(E1 + E2) / 2)")
+      ->check(CLI::IsMember(enum_names(kLinesObjectiveNames)))
       ->capture_default_str();
   cmd->add_option_function<std::vector<double>>(
          "--center", [a](const std::vector<double>& v) { a->opt.center = cv::Point2d(v[0], v[1]); },
@@ -117,7 +106,9 @@ void add_calibrate_lines_command(CLI::App& calibrate) {
       ->delimiter(',');
   cmd->add_flag("--fix-center", a->fix_center,
                 "Keep the centre given by --center (refine k1, k2 only)");
-  cmd->add_option("--polarity", a->polarity, "auto | dark | bright lines")->capture_default_str();
+  cmd->add_option("--polarity", a->polarity, "auto | dark | bright lines")
+      ->check(CLI::IsMember(enum_names(kLinePolarityNames)))
+      ->capture_default_str();
   cmd->add_option("--pitch", o.extract.pitch_px, "Line spacing, px (0 = measured)")
       ->capture_default_str();
   cmd->add_option("--width", o.extract.width_px, "Line width, px (0 = measured)")

@@ -49,12 +49,12 @@ int log2_of_spacing(int spacing) {
               Error::kUsage);
 }
 
-LensKind kind_from_name(const std::string& s) {
-  if (s == "brown" || s == "pinhole") return LensKind::kBrown;
-  if (s == "fisheye") return LensKind::kFisheye;
-  if (s == "radial" || s == "discorpy") return LensKind::kRadial;
-  throw Error("--model: expected brown, fisheye or radial, got '" + s + "'", Error::kUsage);
-}
+/// --model spellings: the lens kinds and their aliases.
+constexpr EnumNames<LensKind, 5> kModelNames{{{LensKind::kBrown, "brown"},
+                                              {LensKind::kBrown, "pinhole"},
+                                              {LensKind::kFisheye, "fisheye"},
+                                              {LensKind::kRadial, "radial"},
+                                              {LensKind::kRadial, "discorpy"}}};
 
 void run(const GenerateArgs& a) {
   GenerateRequest req;
@@ -72,7 +72,7 @@ void run(const GenerateArgs& a) {
   if (!a.map_y.empty()) req.map_y = a.map_y;
   if (req.map_x.has_value() != req.map_y.has_value())
     throw Error("--map-x and --map-y go together", Error::kUsage);
-  if (!a.model.empty()) req.force_kind = kind_from_name(a.model);
+  if (!a.model.empty()) req.force_kind = enum_from_name(kModelNames, a.model, "--model");
   req.preset = preset_from_name(a.precision);
   if (!a.out_size.empty()) {
     const auto [w, h] = parse_size(a.out_size, "--out-size");
@@ -138,13 +138,15 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--lens", args->lens,
                   "Lens file: OpenCV FileStorage YAML/XML, discorpy coefficients .txt, or ldc lens "
                   "JSON");
-  cmd->add_option("--model", args->model, "Force the lens model: brown | fisheye | radial");
+  cmd->add_option("--model", args->model, "Force the lens model: brown | fisheye | radial")
+      ->check(CLI::IsMember(enum_names(kModelNames)));
   cmd->add_option("--map-x", args->map_x,
                   "External map x (OpenCV FileStorage matrix or float TIFF)");
   cmd->add_option("--map-y", args->map_y, "External map y");
   cmd->add_option("--mode", args->mode,
                   "Coordinate generator: lut (full per-pixel LUT), poly (radial polynomial), "
                   "radial (radial table) or mesh (sub-sampled mesh)")
+      ->check(CLI::IsMember(enum_names(kCoordModeNames)))
       ->capture_default_str();
   cmd->add_option("--poly-degree", args->poly_degree, "poly: degree of P(s), 1..kMaxDegree")
       ->capture_default_str();
@@ -166,7 +168,9 @@ void add_generate_command(CLI::App& app) {
          "--rom-formats", args->rom_formats,
          "ROM image formats to write: comma-separated mem,coe,mif,h,bin (bin always; default: all)")
       ->capture_default_str();
-  cmd->add_option("--precision", args->precision, "default | opencv")->capture_default_str();
+  cmd->add_option("--precision", args->precision, "default | opencv")
+      ->check(CLI::IsMember(enum_names(kPresetNames)))
+      ->capture_default_str();
   cmd->add_option("--out-size", args->out_size, "Output size WxH (default: input size)");
   cmd->add_option("--in-size", args->in_size,
                   "Source image size WxH (for lens files without a size, or maps)");
@@ -176,7 +180,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--new-camera", args->new_camera, "Output camera matrix fx,fy,cx,cy");
   cmd->add_option("--border", args->border, "Border value for taps outside the source")
       ->capture_default_str();
-  cmd->add_option("--pixel", args->pixel, "Pin the pixel format: mono8 | rgb8 | mono10 | mono12");
+  cmd->add_option("--pixel", args->pixel, "Pin the pixel format: mono8 | rgb8 | mono10 | mono12")
+      ->check(CLI::IsMember(enum_names(kPixelKindNames)));
   cmd->add_flag("--clip", args->clip,
                 "Clip a folding (non-monotonic) model at its largest valid radius instead of "
                 "refusing");

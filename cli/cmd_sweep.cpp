@@ -115,7 +115,9 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--lens", a->lens, "Lens file (as ldc generate)");
   cmd->add_option("--map-x", a->map_x, "External map x (lut and mesh modes)");
   cmd->add_option("--map-y", a->map_y, "External map y");
-  cmd->add_option("--mode", a->mode, "lut | poly | radial | mesh")->capture_default_str();
+  cmd->add_option("--mode", a->mode, "lut | poly | radial | mesh")
+      ->check(CLI::IsMember(enum_names(kCoordModeNames)))
+      ->capture_default_str();
   cmd->add_option("--coord-frac", a->coord_frac,
                   "Coordinate fraction bits F, A..B (default 11; B = F unless --weight-bits)");
   cmd->add_option("--weight-bits", a->weight_bits, "Interpolation weight bits B, A..B (B <= F)");

@@ -17,7 +17,7 @@ endfunction()
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 ldc_library(ldc_util
-  SOURCES util/file_util.cpp util/image_io.cpp util/sha256.cpp
+  SOURCES util/chart.cpp util/cv_error.cpp util/file_util.cpp util/image_io.cpp util/sha256.cpp
   DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json OpenSSL::Crypto)
 ldc_library(ldc_lens
   SOURCES lens/backward_map.cpp lens/error_stats.cpp lens/external_map.cpp lens/lens_io.cpp

@@ -56,6 +56,8 @@ ldc_test(rtl_model/test_rtl_generators ldc_rtl)
 ldc_test(rtl_model/test_rtl_model ldc_rtl)
 ldc_test(rtl_model/test_rtl_streams ldc_rtl)
 ldc_test(cli/test_rtl_timing ldc_cli)
+ldc_test(host/util/test_chart ldc_util)
+ldc_test(host/util/test_enum_names ldc_util)
 ldc_test(host/util/test_sha256 ldc_util)
 ldc_test(calib/test_target_renderer ldc_calib)
 # libsystemc needs an sc_main, which only the oracle test defines.

@@ -17,6 +17,7 @@
 #include "host/flows/vectors.h"
 #include "host/hw/line_plan.h"
 #include "host/sim/precision_core.h"
+#include "host/util/chart.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
 #include "host/util/image_io.h"
@@ -308,8 +309,7 @@ cv::Mat sweep_plot(const SweepResult& r) {
   for (double e = l0; e <= l1; e += 1) {
     const int y = py(std::pow(10.0, e));
     cv::line(img, {left, y}, {w - right, y}, grey, 1);
-    cv::putText(img, "1e" + std::to_string(static_cast<int>(e)), {8, y + 5},
-                cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1);
+    chart_text(img, "1e" + std::to_string(static_cast<int>(e)), {8, y + 5}, 0.5, black, 1);
   }
   cv::rectangle(img, {left, top}, {w - right, h - bottom}, black, 1);
   for (int k = 0; k < n; ++k) {
@@ -318,15 +318,15 @@ cv::Mat sweep_plot(const SweepResult& r) {
                               : r.swept == "coef_bits"  ? std::to_string(f.coef_frac_bits)
                               : r.swept == "coord_frac" ? std::to_string(f.coord_frac_bits)
                                                         : std::to_string(k);
-    cv::putText(img, label, {px(k) - 8, h - bottom + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1);
+    chart_text(img, label, {px(k) - 8, h - bottom + 20}, 0.5, black, 1);
   }
   const std::string xlabel = r.swept == "weight_bits"  ? "weight bits B"
                              : r.swept == "coef_bits"  ? "coefficient fraction bits"
                              : r.swept == "coord_frac" ? "coordinate fraction bits F (B = F)"
                                                        : "format index (see sweep.csv)";
-  cv::putText(img, xlabel, {left + 200, h - 30}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1);
-  cv::putText(img, "ldc sweep, mode " + coord_mode_name(r.mode) + ": max error vs word length",
-              {left, 30}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1);
+  chart_text(img, xlabel, {left + 200, h - 30}, 0.6, black, 1);
+  chart_text(img, "ldc sweep, mode " + coord_mode_name(r.mode) + ": max error vs word length",
+             {left, 30}, 0.6, black, 1);
   auto series = [&](bool coord, const cv::Scalar& colour) {
     cv::Point prev(-1, -1);
     for (int k = 0; k < n; ++k) {
@@ -344,17 +344,14 @@ cv::Mat sweep_plot(const SweepResult& r) {
   auto bound = [&](const std::optional<double>& b, const cv::Scalar& colour) {
     if (!b) return;
     const int y = py(*b);
-    for (int x = left; x < w - right; x += 16)
-      cv::line(img, {x, y}, {std::min(x + 8, w - right), y}, colour, 1);
+    chart_dashed_hline(img, y, left, w - right, colour);
   };
   series(true, blue);
   series(false, red);
   bound(r.max_coord_error, blue);
   bound(r.max_pixel_error, red);
-  cv::putText(img, "max coordinate error, px", {w - 330, top + 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
-              blue, 1);
-  cv::putText(img, "max pixel error vs f64, grey levels", {w - 330, top + 40},
-              cv::FONT_HERSHEY_SIMPLEX, 0.5, red, 1);
+  chart_text(img, "max coordinate error, px", {w - 330, top + 20}, 0.5, blue, 1);
+  chart_text(img, "max pixel error vs f64, grey levels", {w - 330, top + 40}, 0.5, red, 1);
   return img;
 }
 

@@ -25,25 +25,11 @@ std::int64_t mask_bits(int bits) {
 }  // namespace
 
 CoordMode coord_mode_from_name(const std::string& name) {
-  if (name == "lut") return CoordMode::kLut;
-  if (name == "poly") return CoordMode::kPoly;
-  if (name == "radial") return CoordMode::kRadial;
-  if (name == "mesh") return CoordMode::kMesh;
-  throw Error("unknown mode '" + name + "' (expected lut, poly, radial or mesh)", Error::kUsage);
+  return enum_from_name(kCoordModeNames, name, "mode");
 }
 
 std::string coord_mode_name(CoordMode mode) {
-  switch (mode) {
-    case CoordMode::kLut:
-      return "lut";
-    case CoordMode::kPoly:
-      return "poly";
-    case CoordMode::kRadial:
-      return "radial";
-    case CoordMode::kMesh:
-      return "mesh";
-  }
-  return "?";
+  return enum_name(kCoordModeNames, mode);
 }
 
 int default_coef_frac_bits(CoordMode mode) {
@@ -98,7 +84,7 @@ void check_generator_compiled(CoordMode mode, const GenFormat& fmt) {
                   " at coefficient fraction " + std::to_string(default_coef_frac_bits(mode)) +
                   ", and coefficient fraction " + std::to_string(r.lo) + ".." +
                   std::to_string(r.hi) + " at F = " + std::to_string(kFormatCoordFrac) +
-                  " (host/coord_modes_" + coord_mode_name(mode) + ".cpp)",
+                  " (host/hw/coord_modes_" + coord_mode_name(mode) + ".cpp)",
               Error::kUsage);
 }
 
@@ -108,7 +94,7 @@ LutFormatInfo lut_format_bits(int frac_bits, int weight_bits) {
   if (frac_bits == def.frac_bits && weight_bits == def.weight_bits) return def;
   if (frac_bits == cv.frac_bits && weight_bits == cv.weight_bits) return cv;
   LutFormatInfo f;
-  f.preset = Preset::kDefault;  // not a preset: only host/precision_core.cpp runs such LUTs
+  f.preset = Preset::kDefault;  // not a preset: only host/sim/precision_core.cpp runs such LUTs
   f.int_bits = hw::kLutCoordIntBits;
   f.frac_bits = frac_bits;
   f.weight_bits = weight_bits;

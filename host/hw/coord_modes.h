@@ -10,11 +10,17 @@
 #include "host/hw/lut.h"
 #include "host/lens/dense_map.h"
 #include "host/lens/error_stats.h"
+#include "host/util/enum_names.h"
 
 namespace ldc {
 
 /// How the core gets its per-pixel source coordinates.
 enum class CoordMode { kLut, kPoly, kRadial, kMesh };
+/// The spelling of each mode (core.json, the CLI).
+inline constexpr EnumNames<CoordMode, 4> kCoordModeNames{{{CoordMode::kLut, "lut"},
+                                                          {CoordMode::kPoly, "poly"},
+                                                          {CoordMode::kRadial, "radial"},
+                                                          {CoordMode::kMesh, "mesh"}}};
 CoordMode coord_mode_from_name(const std::string& name);  ///< lut|poly|radial|mesh; Error(kUsage)
 std::string coord_mode_name(CoordMode mode);
 
@@ -32,7 +38,7 @@ GenFormat default_gen_format(CoordMode mode, Preset preset);
 /// Default coefficient fraction bits of a mode (0 for lut).
 int default_coef_frac_bits(CoordMode mode);
 
-/// The compiled dispatch table (host/coord_modes_*.cpp): generators exist for
+/// The compiled dispatch table (host/hw/coord_modes_*.cpp): generators exist for
 /// F in [kMinCoordFrac, kMaxCoordFrac] at the default coefficient fraction, and for the
 /// coefficient fractions of coef_frac_range() at F = 11.
 constexpr int kMinCoordFrac = 4;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Internal helpers of the generator dispatch tables (host/coord_modes_*.cpp): raw register
+// Internal helpers of the generator dispatch tables (host/hw/coord_modes_*.cpp): raw register
 // loading, LUT-stream readback and compile-time tables over F and the coefficient fraction.
 #pragma once
 

@@ -13,14 +13,11 @@
 namespace ldc {
 
 Preset preset_from_name(const std::string& name) {
-  if (name == "default") return Preset::kDefault;
-  if (name == "opencv") return Preset::kOpenCV;
-  throw Error("unknown precision preset '" + name + "' (expected default or opencv)",
-              Error::kUsage);
+  return enum_from_name(kPresetNames, name, "precision preset");
 }
 
 std::string preset_name(Preset p) {
-  return p == Preset::kOpenCV ? "opencv" : "default";
+  return enum_name(kPresetNames, p);
 }
 
 namespace {

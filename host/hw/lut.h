@@ -7,11 +7,15 @@
 #include <vector>
 
 #include "host/lens/dense_map.h"
+#include "host/util/enum_names.h"
 
 namespace ldc {
 
 /// The two precision presets of hls/ldc_config.h.
 enum class Preset { kDefault, kOpenCV };
+/// The spelling of each preset (core.json, the CLI).
+inline constexpr EnumNames<Preset, 2> kPresetNames{
+    {{Preset::kDefault, "default"}, {Preset::kOpenCV, "opencv"}}};
 Preset preset_from_name(const std::string& name);  ///< "default" | "opencv"; ldc::Error otherwise
 std::string preset_name(Preset p);
 

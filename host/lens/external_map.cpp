@@ -11,26 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "host/util/cv_error.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
 
 namespace ldc {
 namespace {
-
-// OpenCV's own description of a failure, without its source location and trailing newlines.
-// (FileStorage parse errors carry the message in `func` and the parser name in `err`.)
-std::string cv_reason(const cv::Exception& e) {
-  std::string s = e.err;
-  if (e.code == cv::Error::StsParseError && !e.func.empty()) {
-    s = e.func;
-    const std::size_t close = s.find("): ");
-    if (!s.empty() && s[0] == '(' && close != std::string::npos)
-      s = "parse error at line " + s.substr(1, close - 1) + ": " + s.substr(close + 3);
-  }
-  if (s.empty()) s = e.what();
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  return s;
-}
 
 std::string lower_extension(const std::string& path) {
   const std::size_t slash = path.find_last_of("/\\");

@@ -230,15 +230,7 @@ bool model_is_finite(const LensModel& lens) {
 }  // namespace
 
 std::string lens_kind_name(LensKind kind) {
-  switch (kind) {
-    case LensKind::kBrown:
-      return "brown";
-    case LensKind::kFisheye:
-      return "fisheye";
-    case LensKind::kRadial:
-      return "radial";
-  }
-  return "unknown";
+  return enum_name(kLensKindNames, kind);
 }
 
 std::string map_direction_name(MapDirection direction) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "host/util/enum_names.h"
+
 namespace ldc {
 
 /// Pinhole intrinsics in pixels (OpenCV's K without skew).
@@ -16,6 +18,9 @@ struct CameraMatrix {
 
 /// Lens model family. kRadial is discorpy's polynomial radial model.
 enum class LensKind { kBrown, kFisheye, kRadial };
+/// The JSON spelling of each kind.
+inline constexpr EnumNames<LensKind, 3> kLensKindNames{
+    {{LensKind::kBrown, "brown"}, {LensKind::kFisheye, "fisheye"}, {LensKind::kRadial, "radial"}}};
 
 /// Which way the model's formula goes. Brown and fisheye are always kUndistortedToDistorted
 /// (OpenCV's projection direction). A discorpy "backward" model is kUndistortedToDistorted, a

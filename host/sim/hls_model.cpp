@@ -11,26 +11,11 @@
 namespace ldc {
 
 PixelKind pixel_kind_from_name(const std::string& name) {
-  if (name == "mono8") return PixelKind::kMono8;
-  if (name == "rgb8") return PixelKind::kRgb8;
-  if (name == "mono10") return PixelKind::kMono10;
-  if (name == "mono12") return PixelKind::kMono12;
-  throw Error("unknown pixel format '" + name + "' (expected mono8, rgb8, mono10 or mono12)",
-              Error::kUsage);
+  return enum_from_name(kPixelKindNames, name, "pixel format");
 }
 
 std::string pixel_kind_name(PixelKind k) {
-  switch (k) {
-    case PixelKind::kMono8:
-      return "mono8";
-    case PixelKind::kRgb8:
-      return "rgb8";
-    case PixelKind::kMono10:
-      return "mono10";
-    case PixelKind::kMono12:
-      return "mono12";
-  }
-  return "?";
+  return enum_name(kPixelKindNames, k);
 }
 
 int pixel_bits(PixelKind k) {

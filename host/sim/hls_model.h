@@ -10,11 +10,17 @@
 #include "hls/ldc_config.h"
 #include "host/hw/line_plan.h"
 #include "host/hw/lut.h"
+#include "host/util/enum_names.h"
 
 namespace ldc {
 
 /// Pixel formats the core is built for (hls/ldc_types.h).
 enum class PixelKind { kMono8, kRgb8, kMono10, kMono12 };
+/// The spelling of each pixel format (core.json, the CLI).
+inline constexpr EnumNames<PixelKind, 4> kPixelKindNames{{{PixelKind::kMono8, "mono8"},
+                                                          {PixelKind::kRgb8, "rgb8"},
+                                                          {PixelKind::kMono10, "mono10"},
+                                                          {PixelKind::kMono12, "mono12"}}};
 PixelKind pixel_kind_from_name(const std::string& name);  ///< mono8|rgb8|mono10|mono12
 std::string pixel_kind_name(PixelKind k);
 int pixel_bits(PixelKind k);  ///< bits per sample

@@ -117,7 +117,7 @@ void check_precision_core_compiled(int f, int b) {
                     std::to_string(kMinCoordFrac) + ".." + std::to_string(kMaxCoordFrac) +
                     " with B = F, and B = " + std::to_string(kMinCoordFrac) + ".." +
                     std::to_string(kDefaultF) + " at F = " + std::to_string(kDefaultF) +
-                    " (host/precision_core.cpp)",
+                    " (host/sim/precision_core.cpp)",
                 Error::kUsage);
 }
 

@@ -11,7 +11,7 @@
 namespace ldc {
 
 /// (F, B) pairs compiled: F in [kMinCoordFrac, kMaxCoordFrac] with B = F, and B in
-/// [kMinCoordFrac, 11] at F = 11 (host/coord_modes.h bounds).
+/// [kMinCoordFrac, 11] at F = 11 (host/hw/coord_modes.h bounds).
 bool precision_core_compiled(int frac_bits, int weight_bits);
 /// ldc::Error(kUsage) naming the compiled set when !precision_core_compiled.
 void check_precision_core_compiled(int frac_bits, int weight_bits);
@@ -21,7 +21,7 @@ void check_precision_core_compiled(int frac_bits, int weight_bits);
 /// compiled, ldc::Error(kInput) if `src` is not CV_8UC1.
 HlsRun run_precision_core(const cv::Mat& src, const QuantizedLut& lut, const CoreRegisters& regs);
 
-/// The full-LUT quantization of host/lut.cpp's default preset (round half up, the same outside
+/// The full-LUT quantization of host/hw/lut.cpp's default preset (round half up, the same outside
 /// rule) at any F, with weight bits B recorded in the format.
 QuantizedLut quantize_map_bits(const DenseMap& map, int frac_bits, int weight_bits, int src_w,
                                int src_h);

@@ -35,6 +35,18 @@ cv::Mat read_image(const std::string& path) {
   return img;
 }
 
+cv::Mat read_gray_image(const std::string& path) {
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
+  } catch (const cv::Exception& e) {
+    throw Error(path + ": cannot read the image (" + e.what() + ")", Error::kInput);
+  }
+  if (image.empty())
+    throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
+  return image;
+}
+
 void write_image(const std::string& path, const cv::Mat& image) {
   atomic_write(path, [&](const std::string& tmp) {
     bool ok = false;

@@ -11,6 +11,11 @@ namespace ldc {
 /// ldc::Error naming the file if it is missing, unreadable or of an unsupported type.
 cv::Mat read_image(const std::string& path);
 
+/// Reads an image as one grey channel, keeping its depth (IMREAD_GRAYSCALE | IMREAD_ANYDEPTH),
+/// as the calibrators want their target images. ldc::Error(kInput) "<path>: cannot read the
+/// image (...)" if it is missing or not an image.
+cv::Mat read_gray_image(const std::string& path);
+
 /// Writes atomically (temporary + rename); the format follows the extension.
 void write_image(const std::string& path, const cv::Mat& image);
 

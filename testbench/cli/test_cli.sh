@@ -56,6 +56,12 @@ case "$case_name" in
     expect_error 3 "broken.yml" -- "$ldc" generate --lens "$work/broken.yml" --out "$work/out"
     [ "$(cat "$work/out/core.json")" = keep ] || fail "a failed generate overwrote core.json"
     expect_error 3 "no_such_file.yml" -- "$ldc" generate --lens "$work/no_such_file.yml" --out "$work/o2"
+    # A bad enum value names the allowed set (CLI11's IsMember over the enum's name table).
+    expect_error 2 "not in {lut,poly,radial,mesh}" -- "$ldc" generate --lens "$lens" --mode bogus \
+      --out "$work/o3"
+    expect_error 2 "not in {mono8,rgb8,mono10,mono12}" -- "$ldc" generate --lens "$lens" \
+      --pixel mono9 --out "$work/o3"
+    [ ! -e "$work/o3" ] || fail "a refused generate wrote output"
     ;;
   impossible_model)
     # k1 = +2 with k2 = -3 folds inside the frame: refused, with the largest valid radius.
