@@ -6,10 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "calib/line_residuals.h"
+#include "calib/radial_center.h"
 #include "host/util/error.h"
+#include "host/util/image_io.h"
 #include "host/util/stats.h"
 #include "host/util/timing.h"
 
@@ -17,18 +19,6 @@ namespace ldc {
 namespace {
 
 using Clock = SteadyClock;
-
-const char* polarity_text(DotPolarity p) {
-  switch (p) {
-    case DotPolarity::kDark:
-      return "dark";
-    case DotPolarity::kBright:
-      return "bright";
-    case DotPolarity::kAuto:
-      break;
-  }
-  return "auto";
-}
 
 // Removes the dots whose corrected residual is an outlier of its family; returns how many.
 int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const VoRadialModel& model,
@@ -67,41 +57,12 @@ int remove_outliers(std::vector<GridLine>* lines, bool horizontal, const VoRadia
   return removed;
 }
 
-nlohmann::json family_json(const FamilyResiduals& f, bool detail) {
-  nlohmann::json j = {
-      {"count", f.all.count}, {"max", f.all.max}, {"mean", f.all.mean}, {"rms", f.all.rms}};
-  if (detail) {
-    nlohmann::json lines = nlohmann::json::array();
-    for (const auto& l : f.lines) {
-      lines.push_back({{"index", l.index},
-                       {"count", l.stats.count},
-                       {"max", l.stats.max},
-                       {"mean", l.stats.mean},
-                       {"rms", l.stats.rms}});
-    }
-    nlohmann::json pts = nlohmann::json::array();
-    for (const auto& p : f.points) pts.push_back({p.radius, p.residual});
-    j["lines"] = std::move(lines);
-    j["radius_residual"] = std::move(pts);
-  }
-  return j;
-}
-
-nlohmann::json residuals_json(const Residuals& r, bool detail) {
-  return {{"horizontal", family_json(r.horizontal, detail)},
-          {"vertical", family_json(r.vertical, detail)}};
-}
-
 }  // namespace
-
-nlohmann::json residual_summary_json(const Residuals& residuals) {
-  return residuals_json(residuals, false);
-}
 
 nlohmann::json dots_options_json(const DotsCalibrationOptions& o) {
   return {
       {"detect",
-       {{"polarity", polarity_text(o.detect.polarity)},
+       {{"polarity", dot_polarity_name(o.detect.polarity)},
         {"background_sigma", o.detect.background_sigma},
         {"valid_background_fraction", o.detect.valid_background_fraction},
         {"max_shading", o.detect.max_shading},
@@ -229,23 +190,15 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
       {"forward", out.fit.model.forward},
       {"forward_max_error_px", out.fit.forward_max_error},
       {"residuals_px",
-       {{"before", residual_summary_json(out.before)},
-        {"after", residual_summary_json(out.after)}}},
+       {{"before", residuals_json(out.before, false)},
+        {"after", residuals_json(out.after, false)}}},
   };
   return out;
 }
 
 DotsCalibration calibrate_dots_file(const std::string& path,
                                     const DotsCalibrationOptions& options) {
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);
-  } catch (const cv::Exception& e) {
-    throw Error(path + ": cannot read the image (" + e.what() + ")", Error::kInput);
-  }
-  if (image.empty())
-    throw Error(path + ": cannot read the image (missing or not an image)", Error::kInput);
-  return calibrate_dots(image, options, path);
+  return calibrate_dots(read_gray_image(path), options, path);
 }
 
 nlohmann::json dots_report(const DotsCalibration& c, const DotsCalibrationOptions& options) {
@@ -264,7 +217,7 @@ nlohmann::json dots_report(const DotsCalibration& c, const DotsCalibrationOption
           {"size", d.rejected_size},
           {"shape", d.rejected_shape},
           {"misplaced", d.rejected_misplaced}}},
-        {"polarity", polarity_text(d.polarity)},
+        {"polarity", dot_polarity_name(d.polarity)},
         {"threshold", d.threshold},
         {"threshold_from_otsu", d.otsu},
         {"background",

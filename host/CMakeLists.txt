@@ -17,7 +17,7 @@ endfunction()
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 ldc_library(ldc_util
-  SOURCES util/file_util.cpp util/image_io.cpp util/sha256.cpp
+  SOURCES util/chart.cpp util/cv_error.cpp util/file_util.cpp util/image_io.cpp util/sha256.cpp
   DEPS ${OpenCV_LIBS} nlohmann_json::nlohmann_json OpenSSL::Crypto)
 ldc_library(ldc_lens
   SOURCES lens/backward_map.cpp lens/error_stats.cpp lens/external_map.cpp lens/lens_io.cpp
@@ -37,7 +37,9 @@ ldc_library(ldc_sim
   SOURCES sim/hls_model.cpp sim/precision_core.cpp sim/tone_model.cpp
   DEPS ldc_hw)
 ldc_library(ldc_artifacts
-  SOURCES artifacts/core_file.cpp artifacts/rom_files.cpp
+  SOURCES artifacts/core_file.cpp artifacts/rom_bin.cpp artifacts/rom_c_header.cpp
+  artifacts/rom_coe.cpp artifacts/rom_files.cpp artifacts/rom_mem.cpp artifacts/rom_mif.cpp
+  artifacts/rom_text.cpp
   DEPS ldc_fit ldc_sim)
 ldc_library(ldc_flows
   SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/tone_rom.cpp flows/vectors.cpp
