@@ -34,7 +34,7 @@ ldc_library(ldc_fit
   SOURCES fit/fit_common.cpp fit/fit_mesh.cpp fit/fit_poly.cpp fit/fit_radial.cpp
   DEPS ldc_hw)
 ldc_library(ldc_sim
-  SOURCES sim/hls_model.cpp sim/precision_core.cpp
+  SOURCES sim/fast_engine.cpp sim/hls_model.cpp sim/precision_core.cpp
   DEPS ldc_hw)
 ldc_library(ldc_artifacts
   SOURCES artifacts/core_file.cpp artifacts/rom_files.cpp

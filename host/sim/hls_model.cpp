@@ -235,9 +235,7 @@ HlsRun run_preset(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
 
 }  // namespace
 
-HlsRun run_hls_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
-                     const CoreRegisters& regs, HlsDriver driver) {
-  const bool whole = driver == HlsDriver::kWholeFrame;
+void check_core_image(const cv::Mat& src, PixelKind kind) {
   const int want_type = kind == PixelKind::kRgb8    ? CV_8UC3
                         : kind == PixelKind::kMono8 ? CV_8UC1
                                                     : CV_16UC1;
@@ -248,6 +246,12 @@ HlsRun run_hls_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut
                                             : " (needs an 8-bit single-channel image)"),
                 Error::kInput);
   if (src.cols < 2 || src.rows < 2) throw Error("image smaller than 2x2", Error::kInput);
+}
+
+HlsRun run_hls_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
+                     const CoreRegisters& regs, HlsDriver driver) {
+  const bool whole = driver == HlsDriver::kWholeFrame;
+  check_core_image(src, kind);
   if (lut.format.preset == Preset::kOpenCV)
     return run_preset<hw::PrecisionOpenCV>(src, kind, lut, regs, whole);
   return run_preset<hw::PrecisionDefault>(src, kind, lut, regs, whole);

@@ -50,6 +50,10 @@ struct CoreRegisters {
 /// exact call. Both execute the same clocks and give the same outputs and status.
 enum class HlsDriver { kRowByRow, kWholeFrame };
 
+/// ldc::Error(kInput) unless `src` has the type of `kind` (CV_8UC1, CV_8UC3, CV_16UC1) and is at
+/// least 2x2: the checks every host model of the core makes before streaming.
+void check_core_image(const cv::Mat& src, PixelKind kind);
+
 /// Streams `src` (CV_8UC1, CV_8UC3 in OpenCV's BGR order, or CV_16UC1 with samples < 2^bits)
 /// and the LUT through LutCore<format, preset> and collects the output frame. Throws ldc::Error
 /// if the image does not match the pixel format or holds out-of-range samples.

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: Apache-2.0
+// The fast bit-exact engine: per-pixel tap preparation, then a gather + integer bilinear loop.
+#include "host/sim/fast_engine.h"
+
+#include <algorithm>
+#include <limits>
+#include <thread>
+
+#include "host/util/error.h"
+
+namespace ldc {
+
+namespace {
+
+constexpr std::uint16_t kSpecial = 0x8000;  ///< ax MSB: not a plain interior pixel
+constexpr std::uint16_t kBorder = 0xFFFF;   ///< ax of a pixel that is the border value
+constexpr std::uint64_t kCounterMax = (std::uint64_t{1} << hw::kCounterBits) - 1;
+
+std::uint64_t saturate(std::uint64_t v) {
+  return std::min(v, kCounterMax);
+}
+
+int thread_count(int requested, int rows) {
+  int n = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(1, std::min(n, rows));
+}
+
+/// Runs fn(y_begin, y_end, band) on `bands` contiguous row bands, band 0 on the calling thread.
+template <class Fn>
+void for_bands(int rows, int bands, Fn fn) {
+  if (bands <= 1) {
+    fn(0, rows, 0);
+    return;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(bands - 1));
+  auto edge = [&](int k) { return static_cast<int>(static_cast<long long>(rows) * k / bands); };
+  for (int k = 1; k < bands; ++k) pool.emplace_back(fn, edge(k), edge(k + 1), k);
+  fn(0, edge(1), 0);
+  for (auto& t : pool) t.join();
+}
+
+/// The raw LUT coordinate as the core's Q{I}.{F} register holds it: the low coord_bits bits,
+/// two's complement (hls_model.cpp masks the same bits into the stream word).
+std::int64_t coord_register(std::int64_t raw, int coord_bits) {
+  const std::uint64_t mask = (std::uint64_t{1} << coord_bits) - 1;
+  const std::uint64_t u = static_cast<std::uint64_t>(raw) & mask;
+  const std::uint64_t sign = std::uint64_t{1} << (coord_bits - 1);
+  return static_cast<std::int64_t>(u ^ sign) - static_cast<std::int64_t>(sign);
+}
+
+/// detail::FracToWeight of hls/ldc_bilinear.h: an F-bit fraction rounded half up to B bits.
+std::uint16_t frac_to_weight(std::int64_t frac, int f, int b) {
+  if (f == b) return static_cast<std::uint16_t>(frac);
+  return static_cast<std::uint16_t>((frac + (std::int64_t{1} << (f - b - 1))) >> (f - b));
+}
+
+}  // namespace
+
+FastEngine::FastEngine(PixelKind kind, const QuantizedLut& lut, int src_width, int src_height,
+                       const CoreRegisters& regs, const FastOptions& options)
+    : kind_(kind),
+      in_w_(src_width),
+      in_h_(src_height),
+      out_w_(lut.width),
+      out_h_(lut.height),
+      weight_bits_(lut.format.weight_bits),
+      threads_(options.threads) {
+  const int bits = pixel_bits(kind);
+  border_ = regs.border & ((1u << bits) - 1u);
+  const int f = lut.format.frac_bits;
+  const int b = lut.format.weight_bits;
+  const int cb = lut.format.coord_bits;
+  if (f < 1 || b < 1 || b > f || b > 14 || cb <= f || cb > 32)
+    throw Error("fast engine: unsupported LUT format (F = " + std::to_string(f) +
+                    ", B = " + std::to_string(b) + ", coordinate bits " + std::to_string(cb) + ")",
+                Error::kUsage);
+  if (lut.size() != static_cast<std::size_t>(out_w_) * static_cast<std::size_t>(out_h_))
+    throw Error("fast engine: LUT holds " + std::to_string(lut.size()) + " entries, expected " +
+                    std::to_string(out_w_) + " x " + std::to_string(out_h_),
+                Error::kInput);
+  const FastCapacity& cap = options.capacity;
+  const int rows = regs.line_rows;
+  const int lat = regs.latency_rows;
+  // LutCore::begin_frame: registers beyond the capacity raise config_error and stream nothing.
+  if (in_w_ < 2 || in_w_ > cap.max_width || in_h_ < 2 || in_h_ > cap.max_height || out_w_ < 1 ||
+      out_w_ > cap.max_width || out_h_ < 1 || out_h_ > cap.max_height || rows < 2 ||
+      rows > cap.max_line_rows || lat > cap.max_height) {
+    status_.flags = hw::kStatusConfigError;
+    return;
+  }
+  taps_.resize(lut.size());
+  const int cn = pixel_channels(kind);
+  const std::int64_t fmask = (std::int64_t{1} << f) - 1;
+  const int bands = thread_count(threads_, out_h_);
+  std::vector<std::uint64_t> late(static_cast<std::size_t>(bands)),
+      outside(static_cast<std::size_t>(bands)), partial(static_cast<std::size_t>(bands));
+  for_bands(out_h_, bands, [&](int y_begin, int y_end, int band) {
+    std::uint64_t n_late = 0, n_outside = 0, n_partial = 0;
+    for (int y = y_begin; y < y_end; ++y) {
+      // Row period t = y + L reads rows t - N + 1 .. t - 1 (ldc_core.h schedule).
+      const int t = y + lat;
+      const int ready_lo = t - rows + 1;
+      const int ready_hi = t - 1;
+      for (int x = 0; x < out_w_; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(out_w_) +
+                              static_cast<std::size_t>(x);
+        const std::int64_t cx = coord_register(lut.x[i], cb);
+        const std::int64_t cy = coord_register(lut.y[i], cb);
+        const int x0 = static_cast<int>(cx >> f);  // arithmetic shift = floor
+        const int y0 = static_cast<int>(cy >> f);
+        int n_inside = 0;
+        bool any_late = false;
+        for (int dy = 0; dy < 2; ++dy) {
+          const int r = y0 + dy;
+          const bool row_inside = r >= 0 && r < in_h_;
+          const bool ready = r >= ready_lo && r <= ready_hi;
+          for (int dx = 0; dx < 2; ++dx) {
+            const int c = x0 + dx;
+            const bool inside = row_inside && c >= 0 && c < in_w_;
+            n_inside += inside ? 1 : 0;
+            any_late = any_late || (inside && !ready);
+          }
+        }
+        Tap& tap = taps_[i];
+        const std::uint16_t ax = frac_to_weight(cx & fmask, f, b);
+        const std::uint16_t ay = frac_to_weight(cy & fmask, f, b);
+        if (any_late || n_inside == 0) {
+          n_late += any_late ? 1 : 0;
+          n_outside += any_late ? 0 : 1;
+          tap = {0, kBorder, 0};
+        } else if (n_inside < 4) {
+          ++n_partial;
+          tap = {(y0 + 1) * (in_w_ + 2) + (x0 + 1), static_cast<std::uint16_t>(ax | kSpecial), ay};
+        } else {
+          tap = {(y0 * in_w_ + x0) * cn, ax, ay};
+        }
+      }
+    }
+    late[static_cast<std::size_t>(band)] = n_late;
+    outside[static_cast<std::size_t>(band)] = n_outside;
+    partial[static_cast<std::size_t>(band)] = n_partial;
+  });
+  std::uint64_t n_late = 0, n_outside = 0, n_partial = 0;
+  for (int k = 0; k < bands; ++k) {
+    n_late += late[static_cast<std::size_t>(k)];
+    n_outside += outside[static_cast<std::size_t>(k)];
+    n_partial += partial[static_cast<std::size_t>(k)];
+  }
+  if (n_late) status_.flags |= hw::kStatusScheduleViolation;
+  if (n_outside) status_.flags |= hw::kStatusOutside;
+  if (n_partial) status_.flags |= hw::kStatusPartialBorder;
+  status_.schedule_violations = saturate(n_late);
+  status_.outside_pixels = saturate(n_outside);
+  status_.partial_pixels = saturate(n_partial);
+  const std::uint64_t period_rows = static_cast<std::uint64_t>(std::max(in_h_, lat + out_h_));
+  const std::uint64_t period_cols = static_cast<std::uint64_t>(std::max(in_w_, out_w_));
+  status_.in_pixels =
+      saturate(static_cast<std::uint64_t>(in_w_) * static_cast<std::uint64_t>(in_h_));
+  status_.out_pixels =
+      saturate(static_cast<std::uint64_t>(out_w_) * static_cast<std::uint64_t>(out_h_));
+  status_.cycles = saturate(period_rows * period_cols);
+}
+
+void FastEngine::check_source(const cv::Mat& src) const {
+  check_core_image(src, kind_);
+  if (src.cols != in_w_ || src.rows != in_h_)
+    throw Error("fast engine prepared for a " + std::to_string(in_w_) + "x" +
+                    std::to_string(in_h_) + " source, got " + std::to_string(src.cols) + "x" +
+                    std::to_string(src.rows),
+                Error::kInput);
+  if (src.depth() != CV_16U) return;
+  const int bits = pixel_bits(kind_);
+  const std::uint16_t max_sample = static_cast<std::uint16_t>((1u << bits) - 1u);
+  for (int v = 0; v < src.rows; ++v) {
+    const std::uint16_t* row = src.ptr<std::uint16_t>(v);
+    for (int u = 0; u < src.cols; ++u)
+      if (row[u] > max_sample)
+        throw Error("sample value " + std::to_string(row[u]) + " at (" + std::to_string(u) + ", " +
+                        std::to_string(v) + ") exceeds the " + std::to_string(bits) +
+                        "-bit pixel format",
+                    Error::kInput);
+  }
+}
+
+template <class S, int kCn, class Acc>
+void FastEngine::run_rows(const cv::Mat& src, cv::Mat& dst, int y_begin, int y_end) const {
+  const S* base = src.ptr<S>(0);
+  const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(in_w_) * kCn;  // src is continuous
+  const int b = weight_bits_;
+  const Acc one = Acc(1) << b;
+  const Acc half = Acc(1) << (2 * b - 1);
+  const int shift = 2 * b;
+  const S border = static_cast<S>(border_);
+  for (int y = y_begin; y < y_end; ++y) {
+    S* out = dst.ptr<S>(y);
+    const Tap* taps = taps_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(out_w_);
+    for (int x = 0; x < out_w_; ++x) {
+      const Tap tap = taps[x];
+      S* o = out + x * kCn;
+      if (tap.ax & kSpecial) {
+        if (tap.ax == kBorder) {
+          for (int c = 0; c < kCn; ++c) o[c] = border;
+          continue;
+        }
+        // Partial window: the taps outside the source are the border value.
+        const int x0 = tap.off % (in_w_ + 2) - 1;
+        const int y0 = tap.off / (in_w_ + 2) - 1;
+        const Acc ax = static_cast<Acc>(tap.ax & 0x7FFFu);
+        const Acc ay = tap.ay;
+        const Acc bx = one - ax;
+        const Acc by = one - ay;
+        auto at = [&](int r, int col, int c) -> Acc {
+          if (r < 0 || r >= in_h_ || col < 0 || col >= in_w_) return border;
+          return base[static_cast<std::ptrdiff_t>(r) * row + col * kCn + c];
+        };
+        for (int c = 0; c < kCn; ++c) {
+          const Acc top = at(y0, x0, c) * bx + at(y0, x0 + 1, c) * ax;
+          const Acc bot = at(y0 + 1, x0, c) * bx + at(y0 + 1, x0 + 1, c) * ax;
+          o[c] = static_cast<S>((top * by + bot * ay + half) >> shift);
+        }
+        continue;
+      }
+      const S* p = base + tap.off;
+      const Acc ax = tap.ax;
+      const Acc ay = tap.ay;
+      const Acc bx = one - ax;
+      const Acc by = one - ay;
+      for (int c = 0; c < kCn; ++c) {
+        const Acc top = Acc(p[c]) * bx + Acc(p[c + kCn]) * ax;
+        const Acc bot = Acc(p[row + c]) * bx + Acc(p[row + c + kCn]) * ax;
+        o[c] = static_cast<S>((top * by + bot * ay + half) >> shift);
+      }
+    }
+  }
+}
+
+cv::Mat FastEngine::run(const cv::Mat& src_in) const {
+  check_core_image(src_in, kind_);
+  const int type = src_in.type();
+  cv::Mat dst(out_h_, out_w_, type, cv::Scalar::all(0));
+  if (config_error()) return dst;  // the core consumes and produces nothing
+  check_source(src_in);
+  const cv::Mat src = src_in.isContinuous() ? src_in : src_in.clone();
+  // 32-bit accumulators whenever v + 2^(2B-1) < 2^32 (P + 2B + 1 <= 32), else 64-bit.
+  const bool narrow = pixel_bits(kind_) + 2 * weight_bits_ + 1 <= 32;
+  const int bands = thread_count(threads_, out_h_);
+  for_bands(out_h_, bands, [&](int y_begin, int y_end, int) {
+    switch (kind_) {
+      case PixelKind::kMono8:
+        if (narrow)
+          run_rows<std::uint8_t, 1, std::uint32_t>(src, dst, y_begin, y_end);
+        else
+          run_rows<std::uint8_t, 1, std::uint64_t>(src, dst, y_begin, y_end);
+        break;
+      case PixelKind::kRgb8:
+        if (narrow)
+          run_rows<std::uint8_t, 3, std::uint32_t>(src, dst, y_begin, y_end);
+        else
+          run_rows<std::uint8_t, 3, std::uint64_t>(src, dst, y_begin, y_end);
+        break;
+      case PixelKind::kMono10:
+      case PixelKind::kMono12:
+        if (narrow)
+          run_rows<std::uint16_t, 1, std::uint32_t>(src, dst, y_begin, y_end);
+        else
+          run_rows<std::uint16_t, 1, std::uint64_t>(src, dst, y_begin, y_end);
+        break;
+    }
+  });
+  return dst;
+}
+
+HlsRun run_fast_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut,
+                      const CoreRegisters& regs, const FastOptions& options) {
+  check_core_image(src, kind);
+  const FastEngine engine(kind, lut, src.cols, src.rows, regs, options);
+  HlsRun run;
+  run.image = engine.run(src);
+  run.status = engine.status();
+  return run;
+}
+
+}  // namespace ldc
