@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// `ldc correct`: one image through the bit-accurate HLS model (or the cycle-level RTL model),
-// with an error report.
+// `ldc correct`: an image or a video through a bit-accurate model (the fast engine by default, the
+// HLS C simulation or the cycle-level RTL model), with an error report.
+#include <unistd.h>
+
 #include <iostream>
 #include <memory>
 #include <opencv2/imgproc.hpp>
@@ -15,27 +17,42 @@ namespace cli {
 
 namespace {
 struct CorrectArgs {
-  std::string config, in, out, report, model = "hls";
+  std::string config, in, out, report, model = "fast";
+  int threads = 0;
 };
 }  // namespace
 
 void add_correct_command(CLI::App& app) {
   auto a = std::make_shared<CorrectArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "correct", "Correct an image with the bit-accurate core model; report error vs f64");
+      "correct", "Correct an image or video with a bit-accurate core model; report error vs f64");
   cmd->add_option("--config", a->config, "core.json written by ldc generate")->required();
-  cmd->add_option("--in", a->in, "Input image (PNG/PGM/PPM/TIFF/JPEG; 8/16-bit, mono/RGB)")
+  cmd->add_option("--in", a->in,
+                  "Input image (PNG/PGM/PPM/TIFF/JPEG; 8/16-bit, mono/RGB) or video "
+                  "(.avi/.mp4/.m4v/.mov/.mkv)")
       ->required();
-  cmd->add_option("--out", a->out, "Corrected image (format from the extension)")->required();
+  cmd->add_option("--out", a->out,
+                  "Corrected image or video (format from the extension; video: .avi MJPG, "
+                  ".mp4/.m4v/.mov mp4v, .mkv MJPG)")
+      ->required();
   cmd->add_option("--report", a->report, "Write a JSON report (error statistics, N, L, memory)");
-  cmd->add_option(
-         "--model", a->model,
-         "Which model runs the frame: hls (C simulation) or rtl (cycle-level model; same pixels)")
+  cmd->add_option("--model", a->model,
+                  "Which model runs the frame: fast (bit-exact engine), hls (C simulation) or rtl "
+                  "(cycle-level model); all give the same pixels")
       ->capture_default_str()
-      ->check(CLI::IsMember({"hls", "rtl"}));
+      ->check(CLI::IsMember({"fast", "hls", "rtl"}));
+  cmd->add_option("--threads", a->threads, "fast model: row bands in parallel (0 = all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
   cmd->callback([a]() {
     CorrectOptions opt;
     opt.model_name = a->model;
+    opt.threads = a->threads;
+    opt.progress = ::isatty(STDERR_FILENO) != 0;
+    if (a->model == "hls")
+      opt.runner = [](const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+        return run_hls_model(src, kind, core.lut, core.regs);
+      };
     // The loaded-core overload: a poly/radial/mesh core runs the cycle model's own generator
     // block (registers, table, s_axis_mesh), not the LUT the host generated from it.
     if (a->model == "rtl")

@@ -1,13 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
-// Correction of one image through the HLS model, with statistics against the f64 reference.
+// Correction of an image or a video through a bit-accurate model, with statistics against the f64
+// reference.
 #include "host/flows/correct.h"
 
+#include <algorithm>
+#include <cctype>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "hls/ldc_config.h"
 #include "host/analysis/reference.h"
+#include "host/sim/fast_engine.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
 #include "host/util/image_io.h"
@@ -69,30 +77,245 @@ cv::Mat image_for_format(const cv::Mat& img, PixelKind kind, const std::string& 
               Error::kInput);
 }
 
-CorrectResult correct_image(const CorrectOptions& opt) {
-  const LoadedCore core = load_core(opt.config);
-  cv::Mat img = read_image(opt.input);
-  const PixelKind kind = core.pixel ? *core.pixel : pixel_kind_for_image(img);
-  img = image_for_format(img, kind, opt.input);
+bool is_video_path(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".avi" || ext == ".mp4" || ext == ".m4v" || ext == ".mov" || ext == ".mkv";
+}
+
+namespace {
+
+/// The checks every frame of a core gets before it is corrected; returns it in the core's format.
+cv::Mat frame_for_core(const cv::Mat& frame, const LoadedCore& core, PixelKind kind,
+                       const std::string& origin) {
+  cv::Mat img = image_for_format(frame, kind, origin);
   if (img.cols != core.src_width || img.rows != core.src_height)
-    throw Error(opt.input + ": image is " + std::to_string(img.cols) + "x" +
-                    std::to_string(img.rows) + " but the core was generated for " +
-                    std::to_string(core.src_width) + "x" + std::to_string(core.src_height),
+    throw Error(origin + ": image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                    " but the core was generated for " + std::to_string(core.src_width) + "x" +
+                    std::to_string(core.src_height),
                 Error::kInput);
+  return img;
+}
+
+void check_border(const CorrectOptions& opt, const LoadedCore& core, PixelKind kind) {
   const int max_value = (1 << pixel_bits(kind)) - 1;
   if (core.regs.border > static_cast<std::uint32_t>(max_value))
     throw Error(opt.config + ": border value " + std::to_string(core.regs.border) +
                     " does not fit " + pixel_kind_name(kind),
                 Error::kInput);
+}
 
-  const HlsRun run =
-      opt.runner ? opt.runner(img, kind, core) : run_hls_model(img, kind, core.lut, core.regs);
+void check_accounting(const HlsRun& run) {
   if (run.lut_words_left != 0 || run.video_beats_left != 0 || run.reads_while_empty != 0)
     throw Error("internal: stream accounting mismatch (LUT left " +
                     std::to_string(run.lut_words_left) + ", video left " +
                     std::to_string(run.video_beats_left) + ", empty reads " +
                     std::to_string(run.reads_while_empty) + ")",
                 Error::kHardware);
+}
+
+/// Runs frames through the chosen model; the fast engine prepares the LUT once.
+class FrameRunner {
+ public:
+  FrameRunner(const CorrectOptions& opt, const LoadedCore& core, PixelKind kind)
+      : opt_(opt), core_(core), kind_(kind) {
+    if (!opt.runner) {
+      FastOptions fo;
+      fo.threads = opt.threads;
+      engine_ = std::make_unique<FastEngine>(kind, core.lut, core.src_width, core.src_height,
+                                             core.regs, fo);
+    }
+  }
+  HlsRun run(const cv::Mat& img) const {
+    if (opt_.runner) return opt_.runner(img, kind_, core_);
+    HlsRun r;
+    r.image = engine_->run(img);
+    r.status = engine_->status();
+    return r;
+  }
+
+ private:
+  const CorrectOptions& opt_;
+  const LoadedCore& core_;
+  PixelKind kind_;
+  std::unique_ptr<FastEngine> engine_;
+};
+
+/// Sequence statistics: max of the maxima, sample-weighted mean, summed counts.
+void accumulate(PixelErrorStats& acc, const PixelErrorStats& s) {
+  const std::size_t n = acc.samples + s.samples;
+  if (n > 0)
+    acc.mean_abs = (acc.mean_abs * static_cast<double>(acc.samples) +
+                    s.mean_abs * static_cast<double>(s.samples)) /
+                   static_cast<double>(n);
+  if (s.max_abs > acc.max_abs || acc.worst_u < 0) {
+    acc.max_abs = std::max(acc.max_abs, s.max_abs);
+    acc.worst_u = s.worst_u;
+    acc.worst_v = s.worst_v;
+    acc.worst_channel = s.worst_channel;
+  }
+  acc.samples = n;
+  acc.not_correctly_rounded += s.not_correctly_rounded;
+  for (std::size_t k = 0; k < acc.histogram.size(); ++k) acc.histogram[k] += s.histogram[k];
+  acc.frac_not_correctly_rounded =
+      n > 0 ? static_cast<double>(acc.not_correctly_rounded) / static_cast<double>(n) : 0.0;
+}
+
+/// "LUT 14131200 bits (46 bits/pixel)" or, for a generator core, its own map memory.
+std::string memory_line(const LoadedCore& core) {
+  std::ostringstream s;
+  s << "  line buffer N = " << core.regs.line_rows
+    << " rows, latency L = " << core.regs.latency_rows << " rows; ";
+  const json& mem = core.config.at("memory");
+  if (core.mode != CoordMode::kLut && mem.contains("map_bits"))
+    s << coord_mode_name(core.mode) << " generator map " << mem.at("map_bits")
+      << " bits (a full LUT would take " << mem.value("full_lut_bits", json(0)) << " bits)\n";
+  else
+    s << "LUT " << mem.at("lut_bits") << " bits (" << core.config["lut_format"]["word_bits"]
+      << " bits/pixel)\n";
+  return s.str();
+}
+
+json base_report(const CorrectOptions& opt, const LoadedCore& core, PixelKind kind) {
+  return json{{"format", "ldc-correct-report"},
+              {"version", 1},
+              {"model", opt.model_name},
+              {"config", opt.config},
+              {"input", opt.input},
+              {"output", opt.output},
+              {"pixel_format", pixel_kind_name(kind)},
+              {"precision", core.config.at("precision")},
+              {"mode", coord_mode_name(core.mode)},
+              {"line_buffer", core.config.at("line_buffer")},
+              {"memory", core.config.at("memory")},
+              {"lut_format", core.config.at("lut_format")}};
+}
+
+const std::uint32_t kBenign = hw::kStatusOutside | hw::kStatusPartialBorder;
+
+int fourcc_for(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".mp4" || ext == ".m4v" || ext == ".mov" || ext == ".MP4" || ext == ".MOV")
+    return cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+  return cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+}
+
+void progress_bar(int done, int total) {
+  const int width = 40;
+  const int filled = total > 0 ? std::min(width, done * width / total) : 0;
+  std::fprintf(stderr, "\r[%s%s] %d/%s frames",
+               std::string(static_cast<std::size_t>(filled), '#').c_str(),
+               std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done,
+               total > 0 ? std::to_string(total).c_str() : "?");
+  std::fflush(stderr);
+}
+
+CorrectResult correct_video(const CorrectOptions& opt, const LoadedCore& core) {
+  cv::VideoCapture cap(opt.input);
+  if (!cap.isOpened()) throw Error(opt.input + ": cannot open the video", Error::kInput);
+  if (!opt.output.empty() && !is_video_path(opt.output))
+    throw Error(opt.output + ": a video input needs a video output (.avi, .mp4, .m4v, .mov, .mkv)",
+                Error::kUsage);
+  const int total = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_COUNT));
+  double fps_in = cap.get(cv::CAP_PROP_FPS);
+  if (!(fps_in > 0 && fps_in < 1000)) fps_in = 25;
+  const PixelKind kind = core.pixel ? *core.pixel : PixelKind::kRgb8;
+  check_border(opt, core, kind);
+  const FrameRunner runner(opt, core, kind);
+  const DenseMap exact = exact_map_of(core);
+  const int max_value = (1 << pixel_bits(kind)) - 1;
+  PixelErrorStats seq;
+  CoreStatusHost last;
+  std::uint32_t any_flags = 0;
+  int frames = 0;
+  double model_seconds = 0;
+  const auto t_start = std::chrono::steady_clock::now();
+  auto process = [&](cv::VideoWriter* writer) {
+    cv::Mat frame;
+    while (cap.read(frame)) {
+      const std::string origin = opt.input + " frame " + std::to_string(frames);
+      const cv::Mat img = frame_for_core(frame, core, kind, origin);
+      const auto t0 = std::chrono::steady_clock::now();
+      const HlsRun run = runner.run(img);
+      model_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      check_accounting(run);
+      const cv::Mat ref = reference_remap(img, exact, static_cast<double>(core.regs.border));
+      accumulate(seq, pixel_error_stats(run.image, ref, max_value));
+      last = run.status;
+      any_flags |= run.status.flags;
+      if (writer) {
+        cv::Mat out = run.image;
+        if (out.channels() == 1) cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
+        writer->write(out);
+      }
+      ++frames;
+      if (opt.progress) progress_bar(frames, total);
+    }
+  };
+  if (opt.output.empty()) {
+    process(nullptr);
+  } else {
+    atomic_write(opt.output, [&](const std::string& tmp) {
+      cv::VideoWriter writer(tmp, fourcc_for(opt.output), fps_in,
+                             cv::Size(core.lut.width, core.lut.height), true);
+      if (!writer.isOpened())
+        throw Error(opt.output + ": cannot open a video writer (OpenCV has no encoder for " +
+                        std::filesystem::path(opt.output).extension().string() +
+                        " here; .avi with MJPG always works)",
+                    Error::kOutput);
+      process(&writer);
+      writer.release();
+    });
+  }
+  if (opt.progress) std::fprintf(stderr, "\n");
+  if (frames == 0) throw Error(opt.input + ": the video has no frames", Error::kInput);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const double fps = model_seconds > 0 ? frames / model_seconds : 0.0;
+  const CoordErrorStats coord =
+      coord_error_stats_in_source(exact, lut_to_map(core.lut), core.src_width, core.src_height);
+  CorrectResult res;
+  res.hardware_error = (any_flags & ~kBenign) != 0;
+  res.status_names = status_flag_names(any_flags);
+  res.report = base_report(opt, core, kind);
+  res.report["video"] = json{{"frames", frames},
+                             {"input_fps", fps_in},
+                             {"model_seconds", model_seconds},
+                             {"model_frames_per_second", fps},
+                             {"wall_seconds", wall}};
+  res.report["status"] = to_json(last);
+  res.report["status_flags_any_frame"] = any_flags;
+  res.report["pixel_error_vs_f64"] = to_json(seq);
+  res.report["coord_error_px"] = to_json(coord);
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "ldc correct (%s model): video, %d frames %dx%d %s, precision %s, status %s\n"
+                "  %.1f frames/s in the model (%.3f s), %.2f s in total with the f64 reference\n"
+                "  pixel error vs f64 reference over the sequence: max %.3f, mean %.4f, %.3f %% "
+                "not correctly rounded\n",
+                opt.model_name.c_str(), frames, core.lut.width, core.lut.height,
+                pixel_kind_name(kind).c_str(),
+                core.config.at("precision").get<std::string>().c_str(), res.status_names.c_str(),
+                fps, model_seconds, wall, seq.max_abs, seq.mean_abs,
+                100.0 * seq.frac_not_correctly_rounded);
+  res.summary = std::string(buf) + memory_line(core);
+  if (!opt.report.empty()) atomic_write_text(opt.report, res.report.dump(2) + "\n");
+  return res;
+}
+
+}  // namespace
+
+CorrectResult correct_image(const CorrectOptions& opt) {
+  const LoadedCore core = load_core(opt.config);
+  if (is_video_path(opt.input)) return correct_video(opt, core);
+  cv::Mat img = read_image(opt.input);
+  const PixelKind kind = core.pixel ? *core.pixel : pixel_kind_for_image(img);
+  img = frame_for_core(img, core, kind, opt.input);
+  check_border(opt, core, kind);
+  const int max_value = (1 << pixel_bits(kind)) - 1;
+
+  const HlsRun run = FrameRunner(opt, core, kind).run(img);
+  check_accounting(run);
 
   const DenseMap exact = exact_map_of(core);
   const cv::Mat ref = reference_remap(img, exact, static_cast<double>(core.regs.border));
@@ -102,24 +325,12 @@ CorrectResult correct_image(const CorrectOptions& opt) {
 
   CorrectResult res;
   res.image = run.image;
-  const std::uint32_t benign = hw::kStatusOutside | hw::kStatusPartialBorder;
-  res.hardware_error = (run.status.flags & ~benign) != 0;
+  res.hardware_error = (run.status.flags & ~kBenign) != 0;
   res.status_names = status_flag_names(run.status.flags);
-  res.report = json{{"format", "ldc-correct-report"},
-                    {"version", 1},
-                    {"model", opt.model_name},
-                    {"config", opt.config},
-                    {"input", opt.input},
-                    {"output", opt.output},
-                    {"pixel_format", pixel_kind_name(kind)},
-                    {"precision", core.config.at("precision")},
-                    {"status", to_json(run.status)},
-                    {"pixel_error_vs_f64", to_json(px)},
-                    {"coord_error_px", to_json(coord)},
-                    {"line_buffer", core.config.at("line_buffer")},
-                    {"memory", core.config.at("memory")},
-                    {"lut_format", core.config.at("lut_format")}};
-  std::ostringstream s;
+  res.report = base_report(opt, core, kind);
+  res.report["status"] = to_json(run.status);
+  res.report["pixel_error_vs_f64"] = to_json(px);
+  res.report["coord_error_px"] = to_json(coord);
   char buf[256];
   std::snprintf(
       buf, sizeof buf,
@@ -130,11 +341,7 @@ CorrectResult correct_image(const CorrectOptions& opt) {
       opt.model_name.c_str(), run.image.cols, run.image.rows, pixel_kind_name(kind).c_str(),
       core.config.at("precision").get<std::string>().c_str(), res.status_names.c_str(), px.max_abs,
       px.mean_abs, 100.0 * px.frac_not_correctly_rounded, coord.max, coord.mean);
-  s << buf << "  line buffer N = " << core.regs.line_rows
-    << " rows, latency L = " << core.regs.latency_rows << " rows; LUT "
-    << core.config["memory"]["lut_bits"] << " bits (" << core.config["lut_format"]["word_bits"]
-    << " bits/pixel)\n";
-  res.summary = s.str();
+  res.summary = std::string(buf) + memory_line(core);
   if (!opt.output.empty()) write_image(opt.output, run.image);
   if (!opt.report.empty()) atomic_write_text(opt.report, res.report.dump(2) + "\n");
   return res;

@@ -18,12 +18,18 @@ struct CorrectOptions {
   std::string input;   ///< input image
   std::string output;  ///< corrected image ("" = do not write)
   std::string report;  ///< JSON report ("" = do not write)
-  /// Which model runs the frame. Empty = run_hls_model. The CLI passes run_rtl_model here for
-  /// `--model rtl` (ldc_host cannot link rtl_model/, which is built on top of it).
-  /// It gets the whole loaded core, so a poly/radial/mesh core can run its own generator.
+  /// Which model runs the frame. Empty = the fast bit-exact engine (host/sim/fast_engine.h). The
+  /// CLI passes run_hls_model for `--model hls` and run_rtl_model for `--model rtl` (ldc_host
+  /// cannot link rtl_model/, which is built on top of it). It gets the whole loaded core, so a
+  /// poly/radial/mesh core can run its own generator.
   std::function<HlsRun(const cv::Mat&, PixelKind, const LoadedCore&)> runner;
-  std::string model_name = "hls";  ///< recorded in the report
+  std::string model_name = "fast";  ///< recorded in the report
+  int threads = 0;                  ///< fast engine row bands; 0 = every hardware thread
+  bool progress = false;            ///< video: a progress bar on stderr (the CLI: stderr is a TTY)
 };
+
+/// True for the video containers `ldc correct` reads and writes (.avi, .mp4, .m4v, .mov, .mkv).
+bool is_video_path(const std::string& path);
 
 struct CorrectResult {
   cv::Mat image;
@@ -37,6 +43,10 @@ struct CorrectResult {
 /// ldc::Error if it cannot (e.g. a 16-bit image for a pinned 8-bit format).
 cv::Mat image_for_format(const cv::Mat& img, PixelKind kind, const std::string& origin);
 
+/// Corrects an image, or every frame of a video when options.input is a video (is_video_path):
+/// the output video (.avi: MJPG, .mp4/.m4v/.mov: mp4v, .mkv: MJPG) keeps the input frame rate,
+/// the report adds frames, frames per second of the model and the error statistics over the
+/// whole sequence.
 CorrectResult correct_image(const CorrectOptions& options);
 
 /// JSON of the statistics (shared by reports).

@@ -26,7 +26,7 @@ case "$case_name" in
   pipeline)
     generate
     for f in core.json lut.mem lut.bin; do [ -s "$work/core/$f" ] || fail "generate wrote no $f"; done
-    "$ldc" correct --config "$work/core/core.json" --in "$img" --out "$work/hls.png" \
+    "$ldc" correct --model hls --config "$work/core/core.json" --in "$img" --out "$work/hls.png" \
       --report "$work/hls.json" || fail "correct --model hls"
     "$ldc" correct --model rtl --config "$work/core/core.json" --in "$img" --out "$work/rtl.png" \
       --report "$work/rtl.json" || fail "correct --model rtl"
@@ -134,6 +134,73 @@ EOF2
     expect_error 2 "objective" -- "$ldc" calibrate lines --image "$work/grid.png" --out "$work/x.json" \
       --objective curvy
     echo "ok: calibrate lines"
+    ;;
+  correct_models)
+    # fast (the default), hls and rtl give the same bytes; each report names its model; a
+    # generator core reports its own map memory, not the full LUT's.
+    generate
+    "$ldc" correct --config "$work/core/core.json" --in "$img" --out "$work/fast.png" \
+      --report "$work/fast.json" >"$work/fast.txt" || fail "correct (fast default)"
+    grep -q "(fast model)" "$work/fast.txt" || fail "default model is not fast: $(cat "$work/fast.txt")"
+    grep -q '"model": "fast"' "$work/fast.json" || fail "fast report does not name its model"
+    "$ldc" correct --model hls --config "$work/core/core.json" --in "$img" --out "$work/hls.png" \
+      --report "$work/hls.json" >/dev/null || fail "correct --model hls"
+    grep -q '"model": "hls"' "$work/hls.json" || fail "hls report does not name its model"
+    cmp "$work/fast.png" "$work/hls.png" || fail "fast and hls outputs differ"
+    "$ldc" correct --model fast --threads 1 --config "$work/core/core.json" --in "$img" \
+      --out "$work/fast1.png" >/dev/null || fail "correct --threads 1"
+    cmp "$work/fast.png" "$work/fast1.png" || fail "1 thread and all threads differ"
+    "$ldc" generate --lens "$lens" --mode mesh --out "$work/mesh" >/dev/null || fail "generate --mode mesh"
+    "$ldc" correct --config "$work/mesh/core.json" --in "$img" --out "$work/mesh_fast.png" \
+      >"$work/mesh.txt" || fail "correct mesh"
+    grep -q "mesh generator map" "$work/mesh.txt" || fail "mesh correct reports the LUT: $(cat "$work/mesh.txt")"
+    "$ldc" correct --model rtl --config "$work/mesh/core.json" --in "$img" \
+      --out "$work/mesh_rtl.png" >/dev/null || fail "correct mesh --model rtl"
+    cmp "$work/mesh_fast.png" "$work/mesh_rtl.png" || fail "mesh: fast and rtl outputs differ"
+    echo "ok: correct models"
+    ;;
+  correct_video)
+    # An MJPG .avi of the demo frame, written byte by byte (no encoder needed), corrected to .avi
+    # and .mp4; the report counts the frames and gives frames/s; the output reads back.
+    generate
+    python3 - "$img" "$work/clip.avi" 3 <<'EOF2' || fail "python3 for the test clip"
+import struct, sys
+jpg = open(sys.argv[1], "rb").read()
+n, w, h = int(sys.argv[3]), 640, 480
+def chunk(cc, data):
+    return cc + struct.pack("<I", len(data)) + data + (b"\0" if len(data) % 2 else b"")
+def lst(kind, data):
+    return chunk(b"LIST", kind + data)
+avih = struct.pack("<14I", 40000, 0, 0, 0x10, n, 0, 1, 0, w, h, 0, 0, 0, 0)
+strh = b"vidsMJPG" + struct.pack("<IHHIIIIIIIIhhhh", 0, 0, 0, 0, 1, 25, 0, n, 0, 0xFFFFFFFF, 0,
+                                 0, 0, w, h)
+strf = struct.pack("<IiiHH4sIiiII", 40, w, h, 1, 24, b"MJPG", w * h * 3, 0, 0, 0, 0)
+hdrl = lst(b"hdrl", chunk(b"avih", avih) + lst(b"strl", chunk(b"strh", strh) + chunk(b"strf", strf)))
+movi = lst(b"movi", b"".join(chunk(b"00dc", jpg) for _ in range(n)))
+idx, off = b"", 4
+for _ in range(n):
+    idx += b"00dc" + struct.pack("<III", 0x10, off, len(jpg))
+    off += 8 + len(jpg) + len(jpg) % 2
+body = b"AVI " + hdrl + movi + chunk(b"idx1", idx)
+open(sys.argv[2], "wb").write(b"RIFF" + struct.pack("<I", len(body)) + body)
+EOF2
+    for out in out.avi out.mp4; do
+      "$ldc" correct --config "$work/core/core.json" --in "$work/clip.avi" --out "$work/$out" \
+        --report "$work/$out.json" 2>"$work/$out.err" >"$work/$out.txt" || fail "correct video to $out"
+      grep -q '"frames": 3' "$work/$out.json" || fail "$out: report does not count 3 frames"
+      grep -q "frames/s" "$work/$out.txt" || fail "$out: no frames/s: $(cat "$work/$out.txt")"
+      [ ! -s "$work/$out.err" ] || fail "$out: stderr is not a TTY but got: $(cat "$work/$out.err")"
+      "$ldc" correct --config "$work/core/core.json" --in "$work/$out" --out "$work/back_$out" \
+        --report "$work/back_$out.json" >/dev/null || fail "$out does not read back"
+      grep -q '"frames": 3' "$work/back_$out.json" || fail "$out reads back with a wrong frame count"
+    done
+    expect_error 2 "video output" -- "$ldc" correct --config "$work/core/core.json" \
+      --in "$work/clip.avi" --out "$work/x.png"
+    printf 'not a video' >"$work/junk.avi"
+    expect_error 3 "junk.avi" -- "$ldc" correct --config "$work/core/core.json" \
+      --in "$work/junk.avi" --out "$work/x.avi"
+    [ ! -e "$work/x.avi" ] && [ ! -e "$work/x.png" ] || fail "a refused video correct wrote output"
+    echo "ok: correct video"
     ;;
   *) fail "unknown case $case_name" ;;
 esac
