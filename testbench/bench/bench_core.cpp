@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Speed of the bit-accurate HLS model on a 1920x1080 frame, next to cv::remap (one thread).
+// Speed of the bit-accurate models on a 1920x1080 frame (the HLS C simulation and the fast engine,
+// LUT and generator cores), next to cv::remap (one thread) in the same run.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -7,16 +8,19 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "host/flows/generate.h"
 #include "host/flows/vectors.h"
 #include "host/hw/line_plan.h"
 #include "host/hw/lut.h"
 #include "host/lens/backward_map.h"
+#include "host/sim/fast_engine.h"
 #include "host/sim/hls_model.h"
 
 namespace {
 
 struct Frame {
-  cv::Mat src;
+  ldc::LensModel lens;
+  cv::Mat src, src_rgb;
   ldc::DenseMap exact;
   cv::Mat map1, map2, fx, fy;
 };
@@ -30,7 +34,10 @@ const Frame& frame() {
         std::filesystem::exists(natural) ? cv::imread(natural, cv::IMREAD_GRAYSCALE) : cv::Mat();
     if (img.empty()) img = ldc::vector_test_image(1920, 1080, CV_8UC1, 8, 1);
     cv::resize(img, r.src, cv::Size(1920, 1080), 0, 0, cv::INTER_AREA);
-    ldc::LensModel lens;
+    // RGB: the mono frame in three channels, each shifted so they differ.
+    std::vector<cv::Mat> planes = {r.src, r.src + 40, 255 - r.src};
+    cv::merge(planes, r.src_rgb);
+    ldc::LensModel& lens = r.lens;
     lens.image_width = 1920;
     lens.image_height = 1080;
     lens.camera = ldc::CameraMatrix{1000, 1000, 959.5, 539.5};
@@ -90,10 +97,106 @@ void BM_CvRemap_FloatMaps(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 1920 * 1080);
 }
 
+void BM_CvRemap_FixedMaps_Rgb8(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Frame& f = frame();
+  cv::Mat dst;
+  for (auto _ : state) {
+    cv::remap(f.src_rgb, dst, f.map1, f.map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+              cv::Scalar::all(0));
+    benchmark::DoNotOptimize(dst.data);
+  }
+  state.SetItemsProcessed(state.iterations() * 1920 * 1080);
+}
+
+/// A generator core of the barrel lens (the generator's bit-accurate LUT, plan) at the preset.
+ldc::GeneratedCore generator_core(ldc::CoordMode mode) {
+  ldc::GenerateRequest req;
+  req.lens_model = frame().lens;
+  req.mode = mode;
+  req.max_coord_error = 1.0;
+  return ldc::build_core(req);
+}
+
+/// The fast engine on a prepared LUT: range(0) threads; the LUT preparation is outside the loop.
+void fast_engine(benchmark::State& state, ldc::PixelKind kind, const ldc::QuantizedLut& lut,
+                 const ldc::LinePlan& plan) {
+  const Frame& f = frame();
+  ldc::FastOptions opt;
+  opt.threads = static_cast<int>(state.range(0));
+  const ldc::FastEngine engine(kind, lut, 1920, 1080, {plan.line_rows, plan.latency_rows, 0}, opt);
+  const cv::Mat& src = kind == ldc::PixelKind::kRgb8 ? f.src_rgb : f.src;
+  for (auto _ : state) {
+    cv::Mat out = engine.run(src);
+    benchmark::DoNotOptimize(out.data);
+  }
+  state.SetItemsProcessed(state.iterations() * 1920 * 1080);
+}
+
+const ldc::QuantizedLut& default_lut() {
+  static const ldc::QuantizedLut lut =
+      ldc::quantize_map(frame().exact, ldc::Preset::kDefault, 1920, 1080);
+  return lut;
+}
+const ldc::LinePlan& default_plan() {
+  static const ldc::LinePlan plan = ldc::plan_line_buffer(default_lut(), 1920, 1080);
+  return plan;
+}
+
+void BM_Fast_Mono8_Lut(benchmark::State& s) {
+  fast_engine(s, ldc::PixelKind::kMono8, default_lut(), default_plan());
+}
+void BM_Fast_Rgb8_Lut(benchmark::State& s) {
+  fast_engine(s, ldc::PixelKind::kRgb8, default_lut(), default_plan());
+}
+void BM_Fast_Mono8_Poly(benchmark::State& s) {
+  static const ldc::GeneratedCore core = generator_core(ldc::CoordMode::kPoly);
+  fast_engine(s, ldc::PixelKind::kMono8, core.lut, core.plan);
+}
+void BM_Fast_Mono8_Mesh(benchmark::State& s) {
+  static const ldc::GeneratedCore core = generator_core(ldc::CoordMode::kMesh);
+  fast_engine(s, ldc::PixelKind::kMono8, core.lut, core.plan);
+}
+/// The once-per-core LUT preparation (taps, weights, status), one thread.
+void BM_Fast_Prepare_Mono8_Lut(benchmark::State& state) {
+  for (auto _ : state) {
+    const ldc::FastEngine engine(ldc::PixelKind::kMono8, default_lut(), 1920, 1080,
+                                 {default_plan().line_rows, default_plan().latency_rows, 0});
+    benchmark::DoNotOptimize(engine.status().cycles);
+  }
+  state.SetItemsProcessed(state.iterations() * 1920 * 1080);
+}
+
 BENCHMARK(BM_HlsModel_DefaultPreset)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_HlsModel_OpenCvPreset)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_CvRemap_FixedMaps)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_CvRemap_FloatMaps)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_CvRemap_FixedMaps_Rgb8)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Fast_Mono8_Lut)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_Fast_Rgb8_Lut)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_Fast_Mono8_Poly)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_Fast_Mono8_Mesh)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+BENCHMARK(BM_Fast_Prepare_Mono8_Lut)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 
