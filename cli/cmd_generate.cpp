@@ -23,6 +23,7 @@ struct GenerateArgs {
   std::uint32_t border = 0;
   bool clip = false;
   int poly_degree = hw::PolyFormatDefault::kMaxDegree;
+  int max_width = 0, max_rows = 0;  ///< 0: not asked
   bool no_tangential = false;
   int mesh_spacing = 1 << kDefaultMeshLog2;
   bool mesh_sampled = false;
@@ -99,6 +100,8 @@ void run(const GenerateArgs& a) {
   }
   if (!a.pixel.empty()) req.pixel = pixel_kind_from_name(a.pixel);
   req.border = a.border;
+  if (a.max_width > 0) req.max_width = a.max_width;
+  if (a.max_rows > 0) req.max_rows = a.max_rows;
   req.map_options.clip_invalid = a.clip;
   GeneratedCore core = build_core(req);
   if (req.pixel && a.border > static_cast<std::uint32_t>((1 << pixel_bits(*req.pixel)) - 1))
@@ -113,6 +116,14 @@ void run(const GenerateArgs& a) {
             << core.lut.format.int_bits << "." << core.lut.format.frac_bits << " x 2)\n"
             << "  line buffer N = " << lb["rows"] << " rows, latency L = " << lb["latency_rows"]
             << " rows (capacity " << lb["capacity_rows"] << ")\n";
+  const CoreCapacity need = capacity_needed(core.plan);
+  const bool fits = need.max_width <= hw::kMaxWidth && need.max_height <= hw::kMaxHeight &&
+                    need.max_line_rows <= hw::kMaxLineRows;
+  std::cout << "  capacity needed: " << need.max_width << " px per line, " << need.max_height
+            << " lines, " << need.max_line_rows << " line-buffer rows ("
+            << core.plan.buffer_bits(1, need.max_width) << " bits per sample bit); "
+            << (fits ? "fits" : "exceeds") << " the compiled core (" << hw::kMaxWidth << "x"
+            << hw::kMaxHeight << ", " << hw::kMaxLineRows << " rows, hls/ldc_config.h)\n";
   if (req.mode == CoordMode::kLut) {
     std::cout << "  LUT " << core.config["memory"]["lut_bits"] << " bits -> " << a.out
               << "/core.json, lut.*\n";
@@ -174,6 +185,12 @@ void add_generate_command(CLI::App& app) {
                   "Free scaling in [0,1] as cv::getOptimalNewCameraMatrix (0: only valid pixels, "
                   "1: all source pixels)");
   cmd->add_option("--new-camera", args->new_camera, "Output camera matrix fx,fy,cx,cy");
+  cmd->add_option("--max-width", args->max_width,
+                  "Capacity of the core to synthesize: refuse maps wider than this (px)")
+      ->check(CLI::Range(2, kHostMaxDim));
+  cmd->add_option("--max-rows", args->max_rows,
+                  "Capacity of the core to synthesize: refuse maps needing more line-buffer rows")
+      ->check(CLI::Range(2, kHostMaxDim));
   cmd->add_option("--border", args->border, "Border value for taps outside the source")
       ->capture_default_str();
   cmd->add_option("--pixel", args->pixel, "Pin the pixel format: mono8 | rgb8 | mono10 | mono12");

@@ -64,11 +64,11 @@ target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
 foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines correct_models
-             correct_video)
+             correct_video dots_2560)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/cli/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
             ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})
-  set_tests_properties(Cli.${case} PROPERTIES TIMEOUT 300)
+  set_tests_properties(Cli.${case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 
 if(LDC_BUILD_BENCHMARKS)

@@ -274,7 +274,15 @@ LoadedCore load_core(const std::string& path) {
       throw Error(path + ": mode '" + mode + "' is not supported by this ldc", Error::kInput);
     core.mode = coord_mode_from_name(mode);
     const Preset preset = preset_from_name(c.at("precision").get<std::string>());
-    const LutFormatInfo fmt = lut_format(preset);
+    // Frames beyond the synthesized capacity carry wider coordinates (lut_int_bits_for).
+    const int int_bits =
+        c.at("lut_format").value("coord_int_bits", static_cast<int>(hw::kLutCoordIntBits));
+    if (int_bits < hw::kLutCoordIntBits || int_bits > hw::clog2(kHostMaxDim) + 1)
+      throw Error(path + ": LUT coordinate integer bits " + std::to_string(int_bits) + " outside " +
+                      std::to_string(hw::kLutCoordIntBits) + ".." +
+                      std::to_string(hw::clog2(kHostMaxDim) + 1),
+                  Error::kInput);
+    const LutFormatInfo fmt = lut_format(preset, int_bits);
     if (c.at("lut_format").at("word_bits").get<int>() != fmt.word_bits ||
         c.at("lut_format").at("coord_frac_bits").get<int>() != fmt.frac_bits)
       throw Error(path + ": LUT format does not match this build's '" + preset_name(preset) +
@@ -311,7 +319,7 @@ LoadedCore load_core(const std::string& path) {
                       bin_rom->at("sha256").get<std::string>() + "): the ROM was modified",
                   Error::kInput);
     const RomImage rom = rom_from_bin(bytes, fmt.word_bits);
-    core.lut = lut_from_words(rom.words, ow, oh, preset);
+    core.lut = lut_from_words(rom.words, ow, oh, preset, int_bits);
   } catch (const json::exception& e) {
     throw Error(path + ": malformed core file: " + e.what(), Error::kInput);
   }

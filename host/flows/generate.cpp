@@ -267,23 +267,44 @@ GeneratedCore build_core(const GenerateRequest& req) {
   core.mode = req.mode;
   if (req.rom_formats) check_rom_formats(*req.rom_formats);
   core.rom_formats = req.rom_formats ? *req.rom_formats : default_rom_formats();
+  const int widest = std::max(core.src_width, core.exact.width);
+  const int tallest = std::max(core.src_height, core.exact.height);
+  if (widest > kHostMaxDim || tallest > kHostMaxDim)
+    throw Error("frame " + std::to_string(widest) + "x" + std::to_string(tallest) +
+                    " exceeds the host models' limit of " + std::to_string(kHostMaxDim) +
+                    " pixels per side",
+                Error::kCapacity);
+  if (req.mode != CoordMode::kLut && (widest > hw::kMaxWidth || tallest > hw::kMaxHeight))
+    throw Error("--mode " + coord_mode_name(req.mode) +
+                    ": the coordinate generators are built for " + "frames up to " +
+                    std::to_string(hw::kMaxWidth) + "x" + std::to_string(hw::kMaxHeight) +
+                    " (hls/ldc_config.h), this one is " + std::to_string(widest) + "x" +
+                    std::to_string(tallest) + "; use --mode lut",
+                Error::kCapacity);
   if (req.mode == CoordMode::kLut) {
     core.lut = quantize_map(core.exact, req.preset, core.src_width, core.src_height);
   } else {
     fit_generator(core, req, used_lens ? &*used_lens : nullptr, used_geo ? &*used_geo : nullptr);
   }
   core.plan = plan_line_buffer(core.lut, core.src_width, core.src_height);
-  check_capacity(core.plan);
+  // Capacity is the synthesis' choice: refuse only what the user asked the core to hold.
+  CoreCapacity asked;
+  asked.max_width = req.max_width.value_or(kHostMaxDim);
+  asked.max_height = kHostMaxDim;
+  asked.max_line_rows = req.max_rows.value_or(kHostMaxDim);
+  check_capacity(core.plan, asked);
+  const CoreCapacity needed = capacity_needed(core.plan);
+  const int buffer_width = std::max(hw::kMaxWidth, needed.max_width);
 
   const LutFormatInfo& fmt = core.lut.format;
   const std::int64_t lut_bits = static_cast<std::int64_t>(core.lut.size()) * fmt.word_bits;
   json memory{{"lut_bits", lut_bits}, {"lut_bits_per_pixel", fmt.word_bits}};
   if (req.pixel) {
     const int bpp = pixel_bits(*req.pixel) * pixel_channels(*req.pixel);
-    memory["line_buffer_bits"] = core.plan.buffer_bits(bpp, hw::kMaxWidth);
+    memory["line_buffer_bits"] = core.plan.buffer_bits(bpp, buffer_width);
     memory["line_buffer_bits_at_input_width"] = core.plan.buffer_bits(bpp, core.src_width);
   } else {
-    memory["line_buffer_bits_per_sample_bit"] = core.plan.buffer_bits(1, hw::kMaxWidth);
+    memory["line_buffer_bits_per_sample_bit"] = core.plan.buffer_bits(1, buffer_width);
     memory["line_buffer_bits_per_sample_bit_at_input_width"] =
         core.plan.buffer_bits(1, core.src_width);
   }
@@ -315,6 +336,13 @@ GeneratedCore build_core(const GenerateRequest& req) {
              {"max_line_rows", hw::kMaxLineRows}}},
            {"source", source},
            {"generator", std::string("ldc ") + kLdcVersion}};
+  // Beyond the compiled core (hls/ldc_config.h) the file says what a synthesis must hold; cores
+  // that fit keep their exact earlier contents (golden vectors).
+  if (needed.max_width > hw::kMaxWidth || needed.max_height > hw::kMaxHeight ||
+      needed.max_line_rows > hw::kMaxLineRows)
+    core.config["capacity_needed"] = json{{"max_width", needed.max_width},
+                                          {"max_height", needed.max_height},
+                                          {"max_line_rows", needed.max_line_rows}};
   if (req.mode == CoordMode::kLut) return core;
 
   // Generator modes: the fitted registers, the fit's report and the cost estimate.

@@ -41,6 +41,9 @@ struct GenerateRequest {
   bool mesh_sampled = false;                       ///< --mesh-sampled: nodes sampled, not fitted
   int coef_frac_bits = 0;                          ///< --coef-bits; 0 = the mode's default
   double max_coord_error = kDefaultMaxCoordError;  ///< --max-coord-error (generator modes)
+  /// --max-width / --max-rows: the capacity of the core to be synthesized. Unset: any frame up to
+  /// kHostMaxDim and line buffers up to the frame height; the capacity needed is reported.
+  std::optional<int> max_width, max_rows;
   /// ROM image formats of the coordinate data (mem, coe, mif, h, bin; bin is always written).
   /// Unset: default_rom_formats().
   std::optional<std::vector<std::string>> rom_formats;

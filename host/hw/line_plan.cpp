@@ -75,31 +75,42 @@ LinePlan plan_line_buffer(const QuantizedLut& lut, int src_width, int src_height
   return p;
 }
 
-void check_capacity(const LinePlan& plan) {
-  if (plan.line_rows > hw::kMaxLineRows)
-    throw Error(
-        "line buffer too small for this map: it needs N = " + std::to_string(plan.line_rows) +
-            " source rows (output row " + std::to_string(plan.row_for_n) +
-            " reads back to source row " +
-            std::to_string(plan.row_lo[static_cast<std::size_t>(plan.row_for_n)]) +
-            " with latency L = " + std::to_string(plan.latency_rows) +
-            "), the core is compiled for kMaxLineRows = " + std::to_string(hw::kMaxLineRows) +
-            " (hls/ldc_config.h)",
-        Error::kCapacity);
-  if (plan.src_width > hw::kMaxWidth || plan.out_width > hw::kMaxWidth)
-    throw Error("line width " + std::to_string(std::max(plan.src_width, plan.out_width)) +
-                    " exceeds kMaxWidth = " + std::to_string(hw::kMaxWidth) + " (hls/ldc_config.h)",
-                Error::kCapacity);
-  if (plan.src_height > hw::kMaxHeight || plan.out_height > hw::kMaxHeight)
-    throw Error("frame height " + std::to_string(std::max(plan.src_height, plan.out_height)) +
-                    " exceeds kMaxHeight = " + std::to_string(hw::kMaxHeight) +
-                    " (hls/ldc_config.h)",
-                Error::kCapacity);
+CoreCapacity capacity_needed(const LinePlan& plan) {
+  CoreCapacity c;
+  c.max_width = std::max(plan.src_width, plan.out_width);
+  c.max_height = std::max({plan.src_height, plan.out_height, plan.latency_rows});
+  c.max_line_rows = plan.line_rows;
+  return c;
+}
+
+void check_capacity(const LinePlan& plan, const CoreCapacity& cap) {
   if (plan.src_width < 2 || plan.src_height < 2)
     throw Error("source must be at least 2x2 pixels", Error::kInput);
-  if (plan.latency_rows > hw::kMaxHeight)
-    throw Error("latency L = " + std::to_string(plan.latency_rows) + " exceeds kMaxHeight",
+  if (plan.line_rows > cap.max_line_rows)
+    throw Error("line buffer too small for this map: it needs N = " +
+                    std::to_string(plan.line_rows) + " source rows (output row " +
+                    std::to_string(plan.row_for_n) + " reads back to source row " +
+                    std::to_string(plan.row_lo[static_cast<std::size_t>(plan.row_for_n)]) +
+                    " with latency L = " + std::to_string(plan.latency_rows) +
+                    "), the core's capacity is " + std::to_string(cap.max_line_rows) + " rows",
                 Error::kCapacity);
+  if (plan.src_width > cap.max_width || plan.out_width > cap.max_width)
+    throw Error("line width " + std::to_string(std::max(plan.src_width, plan.out_width)) +
+                    " exceeds the core's capacity of " + std::to_string(cap.max_width) +
+                    " pixels per line",
+                Error::kCapacity);
+  if (plan.src_height > cap.max_height || plan.out_height > cap.max_height)
+    throw Error("frame height " + std::to_string(std::max(plan.src_height, plan.out_height)) +
+                    " exceeds the core's capacity of " + std::to_string(cap.max_height) + " lines",
+                Error::kCapacity);
+  if (plan.latency_rows > cap.max_height)
+    throw Error("latency L = " + std::to_string(plan.latency_rows) +
+                    " exceeds the core's capacity of " + std::to_string(cap.max_height) + " lines",
+                Error::kCapacity);
+}
+
+void check_capacity(const LinePlan& plan) {
+  check_capacity(plan, CoreCapacity{});
 }
 
 }  // namespace ldc

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hls/ldc_config.h"
 #include "host/hw/lut.h"
 
 namespace ldc {
@@ -37,8 +38,21 @@ struct LinePlan {
 
 LinePlan plan_line_buffer(const QuantizedLut& lut, int src_width, int src_height);
 
-/// Throws ldc::Error(kCapacity) if the plan does not fit the compiled core (N > kMaxLineRows,
-/// sizes above kMaxWidth/kMaxHeight), naming the number needed and the capacity.
+/// What a synthesized core holds: the LutCore template's kMaxW, kMaxH, kMaxRows. The default is
+/// the build of hls/ldc_config.h; a synthesis for larger frames chooses other values.
+struct CoreCapacity {
+  int max_width = hw::kMaxWidth;
+  int max_height = hw::kMaxHeight;
+  int max_line_rows = hw::kMaxLineRows;
+};
+
+/// The smallest capacity the plan fits: the widest and tallest frame side and N.
+CoreCapacity capacity_needed(const LinePlan& plan);
+
+/// Throws ldc::Error(kCapacity) if the plan does not fit `cap` (N above max_line_rows, sizes
+/// above max_width/max_height, L above max_height), naming the number needed and the capacity.
+void check_capacity(const LinePlan& plan, const CoreCapacity& cap);
+/// check_capacity against the compiled core of hls/ldc_config.h.
 void check_capacity(const LinePlan& plan);
 
 }  // namespace ldc

@@ -2,6 +2,7 @@
 // Full-LUT quantization with the two presets' documented rounding rules.
 #include "host/hw/lut.h"
 
+#include <algorithm>
 #include <cfenv>
 #include <cmath>
 #include <limits>
@@ -49,8 +50,25 @@ std::int64_t floor_div_pow2(std::int64_t raw, int f) {
 }
 }  // namespace
 
-LutFormatInfo lut_format(Preset p) {
-  return p == Preset::kOpenCV ? info_of<hw::PrecisionOpenCV>(p) : info_of<hw::PrecisionDefault>(p);
+LutFormatInfo lut_format(Preset p, int int_bits) {
+  LutFormatInfo i =
+      p == Preset::kOpenCV ? info_of<hw::PrecisionOpenCV>(p) : info_of<hw::PrecisionDefault>(p);
+  if (int_bits == i.int_bits) return i;
+  if (int_bits < hw::kLutCoordIntBits || int_bits > hw::clog2(kHostMaxDim) + 1)
+    throw Error("LUT coordinate integer bits " + std::to_string(int_bits) + " outside " +
+                    std::to_string(hw::kLutCoordIntBits) + ".." +
+                    std::to_string(hw::clog2(kHostMaxDim) + 1),
+                Error::kInput);
+  i.int_bits = int_bits;
+  i.coord_bits = int_bits + i.frac_bits;
+  i.word_bits = 2 * i.coord_bits;
+  i.outside_raw = -(std::int64_t{1} << (i.coord_bits - 1));
+  return i;
+}
+
+int lut_int_bits_for(int src_w, int src_h) {
+  const int side = std::max(src_w, src_h);
+  return std::max(hw::kLutCoordIntBits, hw::clog2(side) + 1);
 }
 
 QuantizedLut quantize_map(const DenseMap& map, Preset preset, int src_w, int src_h) {
@@ -63,7 +81,7 @@ QuantizedLut quantize_map(const DenseMap& map, Preset preset, int src_w, int src
   QuantizedLut lut;
   lut.width = map.width;
   lut.height = map.height;
-  lut.format = lut_format(preset);
+  lut.format = lut_format(preset, lut_int_bits_for(src_w, src_h));
   const int f = lut.format.frac_bits;
   const double scale = std::ldexp(1.0, f);
   const std::int64_t max_raw = (std::int64_t{1} << (lut.format.coord_bits - 1)) - 1;
@@ -137,11 +155,11 @@ std::vector<std::uint64_t> lut_words(const QuantizedLut& lut) {
 }
 
 QuantizedLut lut_from_words(const std::vector<std::uint64_t>& words, int width, int height,
-                            Preset preset) {
+                            Preset preset, int int_bits) {
   QuantizedLut lut;
   lut.width = width;
   lut.height = height;
-  lut.format = lut_format(preset);
+  lut.format = lut_format(preset, int_bits);
   if (words.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
     throw Error("LUT has " + std::to_string(words.size()) + " words, expected " +
                     std::to_string(width) + "x" + std::to_string(height),

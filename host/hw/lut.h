@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hls/ldc_config.h"
 #include "host/lens/dense_map.h"
 
 namespace ldc {
@@ -25,7 +26,15 @@ struct LutFormatInfo {
   int word_bits = 0;             ///< 2 (I + F): one LUT word
   std::int64_t outside_raw = 0;  ///< the "far outside" code, -2^(I+F-1)
 };
-LutFormatInfo lut_format(Preset p);
+/// The preset's format. int_bits = hw::kLutCoordIntBits is the synthesized core's; the host
+/// models take wider coordinates for frames beyond hw::kMaxWidth/kMaxHeight (lut_int_bits_for).
+LutFormatInfo lut_format(Preset p, int int_bits = hw::kLutCoordIntBits);
+
+/// Largest frame side every host model accepts (the fast engine, lut cores; issue 13).
+constexpr int kHostMaxDim = 8192;
+/// Coordinate integer bits for a src_w x src_h source: the compiled hw::kLutCoordIntBits for
+/// every frame the synthesized core holds, one more per doubling beyond (14 at 8192).
+int lut_int_bits_for(int src_w, int src_h);
 
 /// Raw fixed-point LUT: value = raw / 2^F. Row-major, width x height output pixels.
 struct QuantizedLut {
@@ -35,7 +44,8 @@ struct QuantizedLut {
   std::size_t size() const { return x.size(); }
 };
 
-/// Quantizes an exact map for a src_w x src_h source.
+/// Quantizes an exact map for a src_w x src_h source (format lut_format(preset,
+/// lut_int_bits_for(src_w, src_h))).
 ///  - default preset: raw = floor(v * 2^F + 0.5) (round half up) from the double value;
 ///  - opencv preset: exactly what cv::convertMaps does to a CV_32FC1 map: v is first rounded to
 ///    float, then raw = cvRound(float(v) * 32), i.e. round half to even;
@@ -54,6 +64,6 @@ DenseMap lut_to_map(const QuantizedLut& lut);
 std::vector<std::uint64_t> lut_words(const QuantizedLut& lut);
 /// Inverse of lut_words.
 QuantizedLut lut_from_words(const std::vector<std::uint64_t>& words, int width, int height,
-                            Preset preset);
+                            Preset preset, int int_bits = hw::kLutCoordIntBits);
 
 }  // namespace ldc

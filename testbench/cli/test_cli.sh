@@ -202,6 +202,33 @@ EOF2
     [ ! -e "$work/x.avi" ] && [ ! -e "$work/x.png" ] || fail "a refused video correct wrote output"
     echo "ok: correct video"
     ;;
+  dots_2560)
+    # discorpy's 2560x2160 dot pattern: calibrate, generate (beyond the compiled 2048 core: the
+    # capacity needed is reported, nothing refused), correct with the fast engine. The compiled
+    # models and an explicit --max-width/--max-rows refuse with exit 5 naming the numbers.
+    dots="${LDC_DATA_DIR:-$src/../shared/data}/discorpy/dot_pattern_01.jpg"
+    [ -f "$dots" ] || { echo "skip: $dots is absent"; exit 77; }
+    "$ldc" calibrate dots --image "$dots" --out "$work/lens.json" >/dev/null || fail "calibrate dots"
+    "$ldc" generate --lens "$work/lens.json" --out "$work/core" >"$work/gen.txt" \
+      || fail "generate 2560x2160: $(cat "$work/gen.txt")"
+    grep -q "capacity needed: 2560 px per line, 2160 lines" "$work/gen.txt" \
+      || fail "generate does not report the capacity: $(cat "$work/gen.txt")"
+    grep -q "exceeds the compiled core" "$work/gen.txt" || fail "no compiled-core comparison"
+    grep -q '"capacity_needed"' "$work/core/core.json" || fail "core.json has no capacity_needed"
+    "$ldc" correct --config "$work/core/core.json" --in "$dots" --out "$work/corrected.png" \
+      --report "$work/r.json" >"$work/correct.txt" || fail "correct 2560x2160: $(cat "$work/correct.txt")"
+    grep -q '"model": "fast"' "$work/r.json" || fail "report does not name the fast model"
+    [ -s "$work/corrected.png" ] || fail "no corrected image"
+    expect_error 5 "use --model fast" -- "$ldc" correct --model hls --config "$work/core/core.json" \
+      --in "$dots" --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    expect_error 5 "line width 2560 exceeds the core's capacity of 2048" -- "$ldc" generate \
+      --lens "$work/lens.json" --max-width 2048 --out "$work/refused"
+    [ ! -e "$work/refused/core.json" ] || fail "a refused generate wrote core.json"
+    expect_error 5 "capacity is 8 rows" -- "$ldc" generate --lens "$lens" --max-rows 8 \
+      --out "$work/refused"
+    echo "ok: dots 2560x2160"
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 exit 0

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -257,6 +258,47 @@ TEST(FastEngine, FullHdFrameMatchesHlsModel) {
     expect_same_run(run_fast_model(input, kind, lut, regs, threads(2)),
                     run_hls_model(input, kind, lut, regs), what + " N - 1");
   }
+}
+
+TEST(FastEngine, UhdFrameMatchesOpenCvRemap) {
+  // 3840x2160 is beyond the compiled core (and so the HLS model): the oracle is cv::remap, which
+  // the opencv preset reproduces bit for bit (test_lut_core CoreVsOpenCv), here with 13-bit
+  // coordinate integers. Barrel map zoomed out so the border and partial windows occur.
+  const int w = 3840, h = 2160, border = 17;
+  DenseMap m = barrel_map(w, h);
+  const double cx = (w - 1) / 2.0, cy = (h - 1) / 2.0;
+  for (std::size_t i = 0; i < m.x.size(); ++i) {
+    m.x[i] = cx + 1.2 * (m.x[i] - cx);
+    m.y[i] = cy + 1.2 * (m.y[i] - cy);
+  }
+  const QuantizedLut lut = quantize_map(m, Preset::kOpenCV, w, h);
+  EXPECT_EQ(lut.format.int_bits, 13);
+  const LinePlan plan = plan_line_buffer(lut, w, h);
+  const cv::Mat src = vector_test_image(w, h, CV_8UC1, 8, 3);
+  FastOptions opt = threads(2);
+  opt.capacity = {kHostMaxDim, kHostMaxDim, kHostMaxDim};
+  const HlsRun fast =
+      run_fast_model(src, PixelKind::kMono8, lut, {plan.line_rows, plan.latency_rows, border}, opt);
+  EXPECT_EQ(fast.status.flags & ~(hw::kStatusOutside | hw::kStatusPartialBorder), 0u)
+      << status_flag_names(fast.status.flags);
+  EXPECT_GT(fast.status.partial_pixels, 0u);
+  cv::Mat fx(h, w, CV_32FC1), fy(h, w, CV_32FC1);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      fx.at<float>(v, u) = static_cast<float>(m.x[m.index(u, v)]);
+      fy.at<float>(v, u) = static_cast<float>(m.y[m.index(u, v)]);
+    }
+  cv::Mat map1, map2, want;
+  cv::convertMaps(fx, fy, map1, map2, CV_16SC2);
+  cv::remap(src, want, map1, map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(border));
+  std::ostringstream first;
+  const std::size_t bad = diff_samples(fast.image, want, first);
+  EXPECT_EQ(bad, 0u) << "3840x2160: " << bad << " samples differ from cv::remap; first:\n"
+                     << first.str();
+  // The compiled capacity (the HLS core's) refuses the frame: config_error, nothing produced.
+  const HlsRun refused = run_fast_model(src, PixelKind::kMono8, lut,
+                                        {plan.line_rows, plan.latency_rows, border}, threads(1));
+  EXPECT_EQ(refused.status.flags, std::uint32_t{hw::kStatusConfigError});
 }
 
 TEST(FastEngine, EngineCorrectsManyFramesWithOneStatus) {
