@@ -203,7 +203,6 @@ json base_report(const CorrectOptions& opt, const LoadedCore& core, PixelKind ki
               {"output", opt.output},
               {"pixel_format", pixel_kind_name(kind)},
               {"precision", core.config.at("precision")},
-              {"mode", coord_mode_name(core.mode)},
               {"line_buffer", core.config.at("line_buffer")},
               {"memory", core.config.at("memory")},
               {"lut_format", core.config.at("lut_format")}};

@@ -189,6 +189,11 @@ std::vector<std::string> generate_vectors(const std::string& recipe_path,
       CorrectOptions opt;
       opt.config = (fs::path(dir) / "core.json").string();
       opt.input = input_path;
+      // The expected outputs are the HLS C simulation's (the fast engine is proven against it).
+      opt.model_name = "hls";
+      opt.runner = [](const cv::Mat& frame_in, PixelKind run_kind, const LoadedCore& loaded) {
+        return run_hls_model(frame_in, run_kind, loaded.lut, loaded.regs);
+      };
       const CorrectResult res = correct_image(opt);
       if (res.hardware_error)
         throw Error(recipe_path + " case " + name + ": the core raised " + res.status_names,
