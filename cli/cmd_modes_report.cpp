@@ -21,6 +21,7 @@
 #include "host/lens/backward_map.h"
 #include "host/lens/error_stats.h"
 #include "host/lens/lens_io.h"
+#include "host/sim/fast_engine.h"
 #include "host/sim/hls_model.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
@@ -125,8 +126,8 @@ json run_mode(const Case& c, const ModeSpec& s, std::ostream& md) {
   const GeneratedCore core = build_core(req);
   const GenCoordError ce =
       generator_coord_error(core.exact, core.lut, core.src_width, core.src_height);
-  const HlsRun run = run_hls_model(c.image, PixelKind::kMono8, core.lut,
-                                   CoreRegisters{core.plan.line_rows, core.plan.latency_rows, 0});
+  const HlsRun run = run_fast_model(c.image, PixelKind::kMono8, core.lut,
+                                    CoreRegisters{core.plan.line_rows, core.plan.latency_rows, 0});
   if ((run.status.flags & ~(hw::kStatusOutside | hw::kStatusPartialBorder)) != 0)
     throw Error(c.name + ": core raised " + status_flag_names(run.status.flags), Error::kHardware);
   const cv::Mat ref = reference_remap(c.image, core.exact, 0.0);

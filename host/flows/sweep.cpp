@@ -16,6 +16,7 @@
 #include "host/fit/fit_radial.h"
 #include "host/flows/vectors.h"
 #include "host/hw/line_plan.h"
+#include "host/sim/fast_engine.h"
 #include "host/sim/precision_core.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
@@ -95,7 +96,6 @@ SweepResult run_sweep(const SweepRequest& rq) {
         SweepPoint p;
         p.format = GenFormat{f, b, c};
         check_generator_compiled(mode, p.format);
-        check_precision_core_compiled(f, b);
         res.points.push_back(p);
       }
     }
@@ -170,8 +170,10 @@ SweepResult run_sweep(const SweepRequest& rq) {
       check_capacity(plan);
       p.line_rows = plan.line_rows;
       p.latency_rows = plan.latency_rows;
-      const HlsRun run =
-          run_precision_core(image, lut, CoreRegisters{plan.line_rows, plan.latency_rows, border});
+      // The fast engine takes (F, B) at run time (proven against run_precision_core in
+      // test_fast_engine); no compiled instantiation per format.
+      const HlsRun run = run_fast_model(image, PixelKind::kMono8, lut,
+                                        CoreRegisters{plan.line_rows, plan.latency_rows, border});
       if ((run.status.flags & ~(hw::kStatusOutside | hw::kStatusPartialBorder)) != 0)
         throw Error("the core raised " + status_flag_names(run.status.flags), Error::kHardware);
       p.pixel = pixel_error_stats(run.image, ref, 255);

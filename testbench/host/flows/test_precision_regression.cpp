@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Precision regression (host/sweep, precision_core): the default format of every mode stays within
 // its recorded error bounds (the failure says by how much), a small sweep is monotone and picks the
-// cheapest format, the swept datapath is the very core the presets run, and uncompiled formats are
-// refused clearly.
+// cheapest format, the swept datapath is the very core the presets run, uncompiled generator
+// formats are refused clearly, and pixel-datapath formats (the fast engine's runtime F, B) are not.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -149,7 +149,7 @@ TEST(PrecisionRegression, SweptDatapathIsThePresetCore) {
             0);
 }
 
-TEST(PrecisionRegression, UncompiledFormatsAreRefused) {
+TEST(PrecisionRegression, UncompiledGeneratorsAreRefusedPixelFormatsAreNot) {
   SweepRequest rq = request(CoordMode::kPoly);
   rq.coord_frac = BitRange{9, 9};
   rq.coef_bits = BitRange{12, 12};  // coefficient sweeps are compiled at F = 11 only
@@ -161,10 +161,15 @@ TEST(PrecisionRegression, UncompiledFormatsAreRefused) {
     EXPECT_NE(std::string(e.what()).find("the dispatch table holds"), std::string::npos)
         << e.what();
   }
+  // The pixel datapath runs on the fast engine, whose (F, B) are runtime values: F = 9, B = 6
+  // (no compiled LutCore instantiation) is swept, not refused.
   rq = request(CoordMode::kLut);
   rq.coord_frac = BitRange{9, 9};
   rq.weight_bits = BitRange{6, 6};
-  EXPECT_THROW(run_sweep(rq), Error);
+  const auto swept = run_sweep(rq);
+  ASSERT_EQ(swept.points.size(), 1u);
+  EXPECT_EQ(swept.points[0].format.weight_bits, 6);
+  EXPECT_GT(swept.points[0].pixel.samples, 0u);
 }
 
 }  // namespace
