@@ -35,6 +35,7 @@ ldc_test(calib/test_chessboard_calibrator ldc_calib)
 ldc_test(calib/test_discorpy_io ldc_calib)
 ldc_test(calib/test_dots_calibrator ldc_calib)
 ldc_test(calib/test_dots_detect ldc_calib)
+ldc_test(host/flows/test_fast_engine ldc_flows)
 ldc_test(host/lens/test_error_stats ldc_lens)
 ldc_test(host/fit/test_fitters ldc_fit)
 ldc_test(rtl_model/test_golden_vectors ldc_rtl)
@@ -67,11 +68,12 @@ ldc_test(calib/test_target_renderer ldc_calib)
 target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
-foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone)
+foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone
+             correct_models correct_video dots_2560)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/cli/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
             ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})
-  set_tests_properties(Cli.${case} PROPERTIES TIMEOUT 300)
+  set_tests_properties(Cli.${case} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 
 if(LDC_BUILD_BENCHMARKS)
