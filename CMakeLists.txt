@@ -7,7 +7,7 @@ option(LDC_WERROR "Treat warnings in project code as errors" ON)
 option(LDC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LDC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 set(LDC_VENDOR_HLS_INCLUDE "" CACHE PATH
-    "Vitis HLS include directory (holding ap_int.h, hls_stream.h); empty = use hls/emu")
+    "Folder holding vendor ap_int.h / ap_fixed.h (Xilinx's, or a Vitis include dir) to build the core against instead of hls/emu; empty = hls/emu")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -2,11 +2,24 @@
 # The synthesizable core: header-only templates plus a thin concrete top.
 add_library(ldc_hls INTERFACE)
 add_library(ldc::hls ALIAS ldc_hls)
-target_include_directories(ldc_hls INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+# hls/emu/stream (hls_stream.h, ap_axi_sdata.h, written against the public ap_int API only) is
+# the project's C-simulation stream model in every build; only ap_int.h / ap_fixed.h switch.
+target_include_directories(ldc_hls INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/emu/stream)
 if(LDC_VENDOR_HLS_INCLUDE)
-  # Real Vitis HLS headers: their code is not ours, so they are system headers (no -Werror).
+  if(NOT EXISTS ${LDC_VENDOR_HLS_INCLUDE}/ap_int.h OR NOT EXISTS ${LDC_VENDOR_HLS_INCLUDE}/ap_fixed.h)
+    message(FATAL_ERROR "LDC_VENDOR_HLS_INCLUDE=${LDC_VENDOR_HLS_INCLUDE} holds no ap_int.h / ap_fixed.h")
+  endif()
+  # Xilinx's ap_int.h / ap_fixed.h: their code is not ours, so they are system headers (their
+  # warnings are not errors). -I directories are searched before -isystem ones, which is why
+  # hls/emu (holding the emulated ap_int.h) is not on the path in this build at all.
   target_include_directories(ldc_hls SYSTEM INTERFACE ${LDC_VENDOR_HLS_INCLUDE})
   target_compile_definitions(ldc_hls INTERFACE LDC_VENDOR_HLS=1)
+  # SYSTEM does not cover GCC's flow warnings, which are reported after inlining: Xilinx's
+  # default constructors leave the value uninitialized (as in Vitis) and its operators build
+  # results from such temporaries, so GCC 12 flags (maybe-)uninitialized reads inside
+  # etc/ap_private.h. Off in this build only; the default build keeps them on for our code.
+  target_compile_options(ldc_hls INTERFACE -Wno-uninitialized -Wno-maybe-uninitialized)
 else()
   target_include_directories(ldc_hls INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/emu)
 endif()

@@ -284,7 +284,6 @@ HlsRun to_hls_run(const rtl::RtlRunResult& r, PixelKind kind, const QuantizedLut
   run.status.cycles = r.cycles;
   run.lut_words_left = r.lut_words_left;
   run.video_beats_left = r.video_beats_left;
-  run.reads_while_empty = 0;
   if (!r.frames.empty()) {
     run.image = r.frames.front();
   } else {

@@ -706,10 +706,15 @@ constexpr typename ResultTypes<W1, S1, W2, S2>::Mod modulo(const ap_int_base<W1,
   return from_bits<R>(a.sign() ? std::uint64_t{0} - r : r);
 }
 
-/// Vitis equality: bit patterns compared after extension to max(W1, W2, 32) bits (C-like).
+/// Vitis (ap_private) equality. Different widths, or the same signedness, or both 64 bits wide:
+/// bit patterns compared after extension to max(W1, W2, 32) bits (C-like). The same width below
+/// 64 with mixed signedness: by value, so ap_int<32>(-1) != ap_uint<32>(0xFFFFFFFF) (ap_private
+/// compares the sign-extended and the zero-extended word; Xilinx's header is the oracle).
 template <int W1, bool S1, int W2, bool S2>
 constexpr bool equal(const ap_int_base<W1, S1>& a, const ap_int_base<W2, S2>& b) {
-  return ((a.emu_bits() ^ b.emu_bits()) & low_mask(max_int(max_int(W1, W2), 32))) == 0;
+  return (W1 == W2 && S1 != S2 && W1 < 64)
+             ? a.to_int64() == b.to_int64()
+             : ((a.emu_bits() ^ b.emu_bits()) & low_mask(max_int(max_int(W1, W2), 32))) == 0;
 }
 
 /// Vitis (ap_private) a < b. Same signedness: by value. Mixed signedness: by value when both are

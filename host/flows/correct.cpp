@@ -87,11 +87,10 @@ CorrectResult correct_image(const CorrectOptions& opt) {
 
   const HlsRun run =
       opt.runner ? opt.runner(img, kind, core) : run_hls_model(img, kind, core.lut, core.regs);
-  if (run.lut_words_left != 0 || run.video_beats_left != 0 || run.reads_while_empty != 0)
+  if (run.lut_words_left != 0 || run.video_beats_left != 0)
     throw Error("internal: stream accounting mismatch (LUT left " +
                     std::to_string(run.lut_words_left) + ", video left " +
-                    std::to_string(run.video_beats_left) + ", empty reads " +
-                    std::to_string(run.reads_while_empty) + ")",
+                    std::to_string(run.video_beats_left) + ")",
                 Error::kHardware);
 
   const DenseMap exact = exact_map_of(core);

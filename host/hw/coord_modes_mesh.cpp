@@ -38,7 +38,7 @@ QuantizedLut run_mesh(const MeshParams& p, int weight_bits, bool* ok) {
   const bool good = gen->run(
       r, detail::sizes_of(p.out_width, p.out_height, p.in_width, p.in_height), true, s_mesh, s);
   if (ok != nullptr) *ok = good;
-  if (good && (s_mesh.size() != 0 || s_mesh.emu_reads_while_empty() != 0))
+  if (good && s_mesh.size() != 0)
     throw Error("internal: mesh generator left " + std::to_string(s_mesh.size()) + " nodes unread",
                 Error::kHardware);
   return detail::lut_from_stream<kF>(s, p.out_width, p.out_height, weight_bits);

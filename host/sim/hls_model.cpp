@@ -209,7 +209,6 @@ HlsRun run_typed(const cv::Mat& src, const QuantizedLut& lut, const CoreRegister
   run.status = to_host(status);
   run.lut_words_left = s_lut.size();
   run.video_beats_left = s_video.size();
-  run.reads_while_empty = s_video.emu_reads_while_empty() + s_lut.emu_reads_while_empty();
   if (produced != (run.status.flags & hw::kStatusConfigError ? 0 : out_total))
     throw Error("internal: the core produced " + std::to_string(produced) + " pixels, expected " +
                     std::to_string(out_total),

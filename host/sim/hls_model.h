@@ -34,9 +34,8 @@ std::string status_flag_names(std::uint32_t flags);
 struct HlsRun {
   cv::Mat image;  ///< out_height x out_width, CV_8UC1/CV_8UC3/CV_16UC1
   CoreStatusHost status;
-  std::size_t lut_words_left = 0;     ///< LUT words not consumed (0 for a well-formed run)
-  std::size_t video_beats_left = 0;   ///< input beats not consumed
-  std::size_t reads_while_empty = 0;  ///< C-sim stream underflows (0 for a well-formed run)
+  std::size_t lut_words_left = 0;    ///< LUT words not consumed (0 for a well-formed run)
+  std::size_t video_beats_left = 0;  ///< input beats not consumed
 };
 
 struct CoreRegisters {

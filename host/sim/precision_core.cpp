@@ -62,7 +62,6 @@ HlsRun run_core(const cv::Mat& src, const QuantizedLut& lut, const CoreRegisters
   run.status.cycles = st.cycles.to_uint64();
   run.lut_words_left = s_lut.size();
   run.video_beats_left = s_video.size();
-  run.reads_while_empty = s_video.emu_reads_while_empty() + s_lut.emu_reads_while_empty();
   run.image = cv::Mat(lut.height, lut.width, CV_8UC1, cv::Scalar::all(0));
   const std::size_t produced = m_video.size();
   for (std::size_t k = 0; k < produced; ++k) {

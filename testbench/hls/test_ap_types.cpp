@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Conformance tests of the ap_int/ap_fixed/hls::stream/ap_axiu stand-ins against hard-coded bit
-// patterns.
+// patterns. In the -DLDC_VENDOR_HLS_INCLUDE build the ap_int/ap_fixed tests run against Xilinx's
+// own headers (the oracle the emulation must match); the emulation-only ones are compiled out.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -44,7 +45,11 @@ TEST(ApInt, UnsignedConstructionWraps) {
   EXPECT_EQ(ap_uint<1>(3).to_uint(), 1u);
   EXPECT_EQ(ap_uint<64>(-1).to_uint64(), 0xFFFF'FFFF'FFFF'FFFFull);
   EXPECT_EQ(ap_uint<33>(-1LL).to_uint64(), 0x1'FFFF'FFFFull);
+#ifndef LDC_VENDOR_HLS
+  // Emulation only: a default-constructed value is 0 here; Xilinx's header leaves it undefined
+  // (as Vitis does), so the core never reads one -- the vendor build would differ if it did.
   EXPECT_EQ(ap_uint<8>().to_uint(), 0u);
+#endif
 }
 
 TEST(ApInt, SignedConstructionWraps) {
@@ -186,14 +191,26 @@ TEST(ApInt, ArithmeticShiftRightOfNegative) {
   EXPECT_EQ((ap_int<8>(-3) << 6).range().to_uint(), 0b0100'0000u);
 }
 
-TEST(ApInt, MixedSignednessComparisonsAreCLike) {
+TEST(ApInt, MixedSignednessComparisonsFollowApPrivate) {
   // Both narrower than 32 bits: compared by value (like C integer promotion to int).
   EXPECT_TRUE(ap_int<8>(-1) < ap_uint<8>(1));
   EXPECT_FALSE(ap_int<8>(-1) == ap_uint<8>(255));
-  // 32 bits or wider with the unsigned side at least as wide: compared as unsigned, like C.
+  // 32 bits or wider with the unsigned side at least as wide: ordered as unsigned, like C.
   EXPECT_FALSE(ap_int<32>(-1) < ap_uint<32>(1));
-  EXPECT_TRUE(ap_int<32>(-1) == ap_uint<32>(0xFFFF'FFFFu));
   EXPECT_FALSE(ap_int<8>(-1) < 1u);
+  // Equality of all-ones patterns (Xilinx's ap_int.h is the oracle): different widths compare
+  // the bits after extension to max(W1, W2, 32), like C ...
+  EXPECT_TRUE(ap_int<8>(-1) == ap_uint<32>(0xFFFF'FFFFu));
+  EXPECT_TRUE(ap_int<32>(-1) == ap_uint<40>(0xFF'FFFF'FFFFull));
+  EXPECT_TRUE(ap_int<40>(-1) == ap_uint<64>(0xFFFF'FFFF'FFFF'FFFFull));
+  EXPECT_FALSE(ap_int<40>(-1) == ap_uint<32>(0xFFFF'FFFFu));
+  // ... but the same width below 64 with mixed signedness compares values (not C-like) ...
+  EXPECT_FALSE(ap_int<32>(-1) == ap_uint<32>(0xFFFF'FFFFu));
+  EXPECT_TRUE(ap_int<32>(-1) != ap_uint<32>(0xFFFF'FFFFu));
+  EXPECT_FALSE(ap_uint<40>(0xFF'FFFF'FFFFull) == ap_int<40>(-1));
+  EXPECT_FALSE(ap_int<32>(-1) == 0xFFFF'FFFFu);  // unsigned int counts as ap_uint<32>
+  // ... and at 64 bits the bits again.
+  EXPECT_TRUE(ap_int<64>(-1) == ap_uint<64>(0xFFFF'FFFF'FFFF'FFFFull));
   // The unsigned side narrower than the signed side: by value.
   EXPECT_TRUE(ap_int<40>(-1) < ap_uint<16>(5));
   EXPECT_TRUE(ap_uint<8>(1) > -1);
@@ -546,9 +563,11 @@ TEST(ApFixed, ResultWidthsFollowVitis) {
   static_assert(std::is_same<decltype(u - u), ap_fixed<7, 3>>::value, "u - u is signed");
   static_assert(std::is_same<decltype(a + 1), ap_fixed<37, 33>>::value, "int is ap_fixed<32,32>");
   static_assert(std::is_same<decltype(a * ap_uint<4>(3)), ap_fixed<12, 8>>::value, "a * u4");
-  static_assert(std::is_same<decltype(-a), ap_fixed<9, 5>>::value, "-a");
   static_assert(std::is_same<decltype(a / b), ap_fixed<13, 9>>::value, "a / b");
-  static_assert(std::is_same<decltype(a << 1), ap_fixed<8, 4>>::value, "shift keeps the type");
+  // Unary minus and shifts: Xilinx's header returns an ap_fixed_base of this format rather than
+  // the ap_fixed itself, so compare the format, not the type name.
+  static_assert(decltype(-a)::width == 9 && decltype(-a)::iwidth == 5, "-a");
+  static_assert(decltype(a << 1)::width == 8 && decltype(a << 1)::iwidth == 4, "shift keeps it");
   EXPECT_EQ((a * b).length(), 16);
   EXPECT_EQ((a + b).length(), 9);
 }
@@ -651,7 +670,11 @@ TEST(ApFixed, RawBitsRangeAndBitAccess) {
   EXPECT_EQ(a.to_double(), 2.0);
   const ap_uint<8> bits = a.range();
   EXPECT_EQ(bits.to_uint(), 0b0010'0000u);
+#ifndef LDC_VENDOR_HLS
+  // Emulation only: Xilinx's open-source header (2019) does not compile bitsToFixed for W <= 64
+  // (it calls ap_private::set_bits, which does not exist); the core does not use it.
   EXPECT_EQ((ap_fixed<8, 4>::bitsToFixed(0b1111'1111).to_double()), -0.0625);
+#endif
   a.setBits(0b0000'0001);
   EXPECT_EQ(a.to_double(), 0.0625);
   EXPECT_EQ(a.length(), 8);
@@ -682,7 +705,7 @@ TEST(HlsStream, FifoOrder) {
   EXPECT_EQ(s.read().to_uint(), 999u);
   EXPECT_TRUE(s.empty());
   EXPECT_FALSE(s.read_nb(v));
-  EXPECT_EQ(v.to_uint(), 0u);
+  EXPECT_EQ(v.to_uint(), 400u);  // left alone, as in Vitis C simulation
 }
 
 TEST(HlsStream, LongInterleavedTrafficKeepsOrder) {
@@ -698,10 +721,11 @@ TEST(HlsStream, LongInterleavedTrafficKeepsOrder) {
   EXPECT_FALSE(s.full());
 }
 
-#ifndef LDC_VENDOR_HLS
-// Emulation only: the non-vendor accessors of hls::stream.
-TEST(HlsStream, EmuPeakOccupancy) {
-  hls::stream<int> s;
+// hls_stream.h is the project's own in both builds (the vendor folder has none), so these run
+// against the vendor ap types too.
+TEST(HlsStream, PeakOccupancyAndName) {
+  hls::stream<int> s("peak");
+  EXPECT_EQ(s.emu_name(), "peak");
   for (int k = 0; k < 5; ++k) s.write(k);
   s.read();
   s.read();
@@ -712,26 +736,44 @@ TEST(HlsStream, EmuPeakOccupancy) {
   EXPECT_EQ(s.emu_max_size(), 6u);
 }
 
-TEST(HlsStream, EmuReadWhileEmptyReturnsDefaultAndCounts) {
-  hls::stream<ap_uint<8>> s("starved");
-  EXPECT_EQ(s.emu_name(), "starved");
-  testing::internal::CaptureStderr();
-  EXPECT_EQ(s.read().to_uint(), 0u);
-  ap_uint<8> v = 7;
-  s.read(v);
-  EXPECT_EQ(v.to_uint(), 0u);
-  const std::string warnings = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(s.emu_reads_while_empty(), 2u);
-  // One warning per stream, naming it.
-  EXPECT_NE(warnings.find("'starved' is read while empty"), std::string::npos) << warnings;
-  EXPECT_EQ(warnings.find("read while empty"), warnings.rfind("read while empty")) << warnings;
-  s.write(5);
-  EXPECT_EQ(s.read().to_uint(), 5u);
-  EXPECT_EQ(s.emu_reads_while_empty(), 2u);
-  EXPECT_FALSE(s.read_nb(v));  // a non-blocking read of an empty stream is not a deadlock
-  EXPECT_EQ(s.emu_reads_while_empty(), 2u);
+TEST(HlsStream, ReadNbOfEmptyStreamLeavesArgumentAlone) {
+  hls::stream<ap_uint<8>> s("idle");
+  ap_uint<8> v = 0b1010'0101;
+  EXPECT_FALSE(s.read_nb(v));
+  EXPECT_EQ(v.to_uint(), 0b1010'0101u);
+  s.write(3);
+  EXPECT_TRUE(s.read_nb(v));
+  EXPECT_EQ(v.to_uint(), 3u);
+  EXPECT_FALSE(s.read_nb(v));  // not a deadlock: the run goes on
+  EXPECT_EQ(v.to_uint(), 3u);
 }
-#endif
+
+// A blocking read of an empty stream would wait forever in hardware; like Vitis C simulation the
+// model stops the run, naming the stream. Every blocking form: read(), read(T&), operator>>.
+TEST(HlsStreamDeathTest, BlockingReadOfEmptyStreamStopsTheRun) {
+  EXPECT_DEATH(
+      {
+        hls::stream<ap_uint<8>> s("starved");
+        s.read();
+      },
+      "'starved' is read while empty");
+  EXPECT_DEATH(
+      {
+        hls::stream<ap_uint<8>> s("starved_ref");
+        ap_uint<8> v;
+        s.read(v);
+      },
+      "'starved_ref' is read while empty");
+  EXPECT_DEATH(
+      {
+        hls::stream<int> s("starved_op");
+        s.write(1);
+        int v = 0;
+        s >> v;
+        s >> v;
+      },
+      "'starved_op' is read while empty");
+}
 
 // ------------------------------------------------------------------------------------------------
 // ap_axiu / ap_axis / hls::axis
@@ -751,9 +793,12 @@ TEST(ApAxi, SideChannelWidths) {
   static_assert(std::is_same<decltype(ap_axis<10, 2, 3, 4>::dest), ap_uint<4>>::value, "dest");
   static_assert(std::is_same<decltype(hls::axis<ap_uint<32>, 1, 1, 1>::keep), ap_uint<4>>::value,
                 "hls::axis keep");
+#ifndef LDC_VENDOR_HLS
+  // Emulation only: value-initialized fields are 0 here, undefined with Xilinx's ap_int.h.
   const Beat zero{};
   EXPECT_EQ(zero.data.to_uint(), 0u);
   EXPECT_EQ(zero.last.to_uint(), 0u);
+#endif
 }
 
 TEST(ApAxi, BeatsThroughAStream) {

@@ -150,8 +150,7 @@ TEST(MeshGen, ReadsExactlyOneMeshAndNothingWhenDisabled) {
   EXPECT_EQ(mesh.size(), 10u);
   EXPECT_TRUE(gen->run(r, s, true, mesh, out));
   EXPECT_EQ(out.size(), 64u);
-  EXPECT_EQ(mesh.size(), 1u);
-  EXPECT_EQ(mesh.emu_reads_while_empty(), 0u);
+  EXPECT_EQ(mesh.size(), 1u);  // and no read of an empty stream: that would stop the test
 }
 
 TEST(MeshGen, DataflowTopEqualsGeneratorThenCore) {

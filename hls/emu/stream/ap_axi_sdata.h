@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Stand-in for the Vitis HLS AXI4-Stream side-channel structs ap_axiu, ap_axis and hls::axis.
+// Written against the public ap_int API only, so it also builds on the vendor ap_int.h (the
+// -DLDC_VENDOR_HLS_INCLUDE build keeps this header and hls_stream.h; see hls/emu/README.md).
 //
 // Vitis (2022+) allows side-channel widths of 0 to drop a signal; this emulation requires >= 1
 // for user/id/dest (the ldc core always uses ap_axiu<D, 1, 1, 1>).
@@ -12,15 +14,15 @@
 
 namespace ap_emu_detail {
 
-/// Bit width of an AXI-Stream payload type: W for ap types, 8 * sizeof for built-in types.
-template <typename T, bool kIsAp = IsApIntBase<T>::value>
+/// Bit width of an AXI-Stream payload type: T::width for ap types (a public member of every
+/// ap_int/ap_uint/ap_fixed/ap_ufixed, emulated or vendor), 8 * sizeof for built-in types.
+template <typename T, typename = void>
 struct PayloadWidth {
   static constexpr int kValue = static_cast<int>(sizeof(T) * 8);
 };
 template <typename T>
-struct PayloadWidth<T, true> {
-  static constexpr int kValue =
-      BaseTraits<decltype(ap_int_base_of(static_cast<T*>(nullptr)))>::kWidth;
+struct PayloadWidth<T, typename std::enable_if<(sizeof(T::width) > 0)>::type> {
+  static constexpr int kValue = T::width;
 };
 
 }  // namespace ap_emu_detail

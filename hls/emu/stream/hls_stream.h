@@ -9,7 +9,7 @@
 #define LDC_EMU_HLS_STREAM_H
 
 #include <cstddef>
-#include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -23,9 +23,9 @@ class stream {
   static_assert(DEPTH >= 0, "hls::stream: DEPTH must be >= 0");
 
  public:
-  /// An anonymous stream, named "hls_stream.<n>" in warnings.
+  /// An anonymous stream, named "hls_stream.<n>" in error messages.
   stream() : name_("hls_stream." + std::to_string(next_id())) {}
-  /// A named stream (the name only appears in warnings).
+  /// A named stream (the name only appears in error messages).
   explicit stream(const char* name) : name_(name) {}
   explicit stream(const std::string& name) : name_(name) {}
 
@@ -39,16 +39,16 @@ class stream {
   /// Number of elements waiting to be read.
   std::size_t size() { return data_.size() - head_; }
 
-  /// Blocking read. On an empty stream (a deadlock in hardware) it returns T(), counts the event
-  /// (see emu_reads_while_empty()) and warns once on stderr.
+  /// Blocking read. On an empty stream (a read that would wait forever in hardware) it prints an
+  /// error naming the stream on stderr and stops the program with std::abort(), as Vitis HLS C
+  /// simulation stops the run: a C-sim that reads an empty stream has no meaningful result.
   T read() {
     if (head_ == data_.size()) {
-      ++reads_while_empty_;
-      if (reads_while_empty_ == 1) {
-        std::cerr << "WARNING: Hls::stream '" << name_
-                  << "' is read while empty, which may result in RTL simulation hanging.\n";
-      }
-      return T();
+      std::cerr << "ERROR: hls::stream '" << name_
+                << "' is read while empty: this read would block forever in hardware; stopping "
+                   "the C simulation.\n";
+      std::cerr.flush();
+      std::abort();
     }
     T value = std::move(data_[head_]);
     ++head_;
@@ -58,12 +58,10 @@ class stream {
   void read(T& value) { value = read(); }
   void operator>>(T& value) { value = read(); }
 
-  /// Non-blocking read: false (and value = T()) when empty.
+  /// Non-blocking read: true and the head element in `value` when one is waiting; false, with
+  /// `value` left unchanged, when the stream is empty (as in Vitis C simulation).
   bool read_nb(T& value) {
-    if (head_ == data_.size()) {
-      value = T();
-      return false;
-    }
+    if (head_ == data_.size()) return false;
     value = read();
     return true;
   }
@@ -81,8 +79,6 @@ class stream {
     return true;
   }
 
-  /// Non-vendor: how many blocking reads found the stream empty.
-  std::uint64_t emu_reads_while_empty() const { return reads_while_empty_; }
   /// Non-vendor: the largest number of elements ever waiting (a lower bound for the FIFO depth).
   std::size_t emu_max_size() const { return max_size_; }
   /// Non-vendor: the stream's name.
@@ -111,7 +107,6 @@ class stream {
   std::vector<T> data_;
   std::size_t head_ = 0;
   std::size_t max_size_ = 0;
-  std::uint64_t reads_while_empty_ = 0;
 };
 
 }  // namespace hls
