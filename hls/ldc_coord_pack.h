@@ -25,6 +25,10 @@ struct GenSizes {
   ap_uint<hw::kDimBits> in_height;
 };
 
+/// Pixel count of a generated frame, out_width x out_height: a kDimBits x kDimBits product (the
+/// generators' loop bound; no 32 x 32 multiplier).
+using GenPixels = ap_uint<2 * hw::kDimBits>;
+
 template <class Precision>
 struct CoordPack {
   using Fmt = hw::LutFormat<Precision>;

@@ -11,7 +11,8 @@
 //   TDATA packing), s_lut one hw::LutFormat word per output pixel in raster order, registers
 //   CoreConfig, status CoreStatus.
 // Latency: L source rows plus the pipeline depth; throughput 1 pixel/clock on each stream.
-// Memory: the LineBuffer, N_max rows of kMaxW words (see ldc_line_buffer.h).
+// Memory: the LineBuffer, N_max rows of kMaxW words (see ldc_line_buffer.h), declared in
+//   run_frame with its pragmas (docs/hls.md says what each does).
 // Taps outside the source take the border value (OpenCV BORDER_CONSTANT); a tap inside the
 // source whose row is not readable makes the whole pixel the border value and is counted.
 #pragma once
@@ -40,9 +41,15 @@ class LutCore {
   using Coord = ap_int<Fmt::kCoordBits>;    ///< Q{I}.{F} source coordinate, two's complement
   using Index = ap_int<Fmt::kIntBits + 1>;  ///< floor(coord) and floor(coord) + 1
   using Buffer = LineBuffer<Word, kMaxW, kMaxRows>;
+  using LineMem = typename Buffer::Mem;
   using Slot = typename Buffer::Slot;
   using HalfCol = typename Buffer::HalfCol;
   using Counter = ap_uint<hw::kCounterBits>;
+  /// Frame-loop bounds, narrowed so the trip count is a 13 x 12-bit product, not 32 x 32:
+  /// T <= kMaxH + kMaxH (L <= kMaxH is checked), C <= kMaxW.
+  using PeriodRows = ap_uint<hw::clog2(2 * kMaxH) + 1>;
+  using PeriodCols = ap_uint<hw::clog2(kMaxW) + 1>;
+  using Clocks = ap_uint<PeriodRows::width + PeriodCols::width>;
 
   /// Splits a LUT word into its coordinates (layout in ldc_config.h).
   static Coord lut_x(LutWord w) { return Coord(w.range(Fmt::kCoordBits - 1, 0)); }
@@ -64,20 +71,35 @@ class LutCore {
 
   /// Processes one frame. Returns with kStatusConfigError, consuming nothing, if the registers
   /// exceed the compiled capacity.
-  void run_frame(hls::stream<Beat>& s_video, hls::stream<LutWord>& s_lut,
-                 hls::stream<Beat>& m_video, const CoreConfig<Px>& cfg, CoreStatus& status) {
-    buffer_.partition_pragmas();
+  static void run_frame(hls::stream<Beat>& s_video, hls::stream<LutWord>& s_lut,
+                        hls::stream<Beat>& m_video, const CoreConfig<Px>& cfg, CoreStatus& status) {
+    // The line buffer. Static only so that C simulation keeps its megabytes off the stack; no
+    // state passes from one frame to the next (every tap a frame reads was written earlier in
+    // that frame). Dims 1 and 2 (row and column parity) become four banks, each a simple
+    // dual-port block RAM (one write port for the incoming pixel, one read port for the window)
+    // with read latency 2: the output register of a deep bank, for timing at 300 MHz.
+    static LineMem line_buffer;
+    LDC_PRAGMA(HLS array_partition variable = line_buffer complete dim = 1)
+    LDC_PRAGMA(HLS array_partition variable = line_buffer complete dim = 2)
+    LDC_PRAGMA(HLS bind_storage variable = line_buffer type = ram_s2p impl = bram latency = 2)
     FrameState st;
     if (!begin_frame(cfg, st)) {
       end_frame(st, status);
       return;
     }
-    const int total = st.period_rows * st.period_cols;
+    const Clocks total = PeriodRows(st.period_rows) * PeriodCols(st.period_cols);
   frame_loop:
-    for (int i = 0; i < total; ++i) {
+    for (Clocks i = 0; i < total; ++i) {
       LDC_PRAGMA(HLS pipeline II = 1)
       LDC_PRAGMA(HLS loop_tripcount max = 4194304)
-      clock(st, s_video, s_lut, m_video);
+      // No true dependence through the buffer, within or across iterations: the write goes to
+      // row t, which is never read in row period t (a tap on row r is read only for
+      // t - N + 1 <= r <= t - 1), and two rows readable in the same period never share a slot
+      // (rows of one parity in that range are < N apart, H = ceil(N / 2) slots). Without this
+      // the scheduler must order each read after the previous write and cannot reach II = 1.
+      LDC_PRAGMA(HLS dependence variable = line_buffer inter false)
+      LDC_PRAGMA(HLS dependence variable = line_buffer intra false)
+      clock(st, line_buffer, s_video, s_lut, m_video);
     }
     end_frame(st, status);
   }
@@ -85,7 +107,7 @@ class LutCore {
   /// Loads the registers into `st`; false (and kStatusConfigError) if they exceed the capacity.
   /// With clock() and end_frame() this lets a C-simulation driver feed the streams one row
   /// period at a time (run_frame is exactly begin_frame, T * C clocks, end_frame).
-  bool begin_frame(const CoreConfig<Px>& cfg, FrameState& st) const {
+  static bool begin_frame(const CoreConfig<Px>& cfg, FrameState& st) {
     st.in_w = cfg.in_width.to_int();
     st.in_h = cfg.in_height.to_int();
     st.out_w = cfg.out_width.to_int();
@@ -113,9 +135,11 @@ class LutCore {
     return true;
   }
 
-  /// One clock (one iteration of the II = 1 frame loop).
-  void clock(FrameState& st, hls::stream<Beat>& s_video, hls::stream<LutWord>& s_lut,
-             hls::stream<Beat>& m_video) {
+  /// One clock (one iteration of the II = 1 frame loop) on line buffer `mem`. Inlined, so its
+  /// state updates are part of the loop body and its latency is not a call in the recurrence.
+  static void clock(FrameState& st, LineMem& mem, hls::stream<Beat>& s_video,
+                    hls::stream<LutWord>& s_lut, hls::stream<Beat>& m_video) {
+    LDC_PRAGMA(HLS inline)
     const int t = st.t;
     const int c = st.c;
     // ---- input side: source pixel (t, c) into the buffer ----
@@ -125,32 +149,35 @@ class LutCore {
         const Beat beat = s_video.read();
         saturating_increment(st.in_count);
         const bool first = (t == 0 && c == 0);
+        // At most one SOF and one EOL error per beat; counted with one saturating add.
+        ap_uint<2> beat_errors = 0;
         if (first && beat.user == 0) {
           st.flags |= hw::kStatusSofMissing;
-          saturating_increment(st.stream_errors);
+          beat_errors = 1;
         }
         if (!first && beat.user != 0) {
           st.flags |= hw::kStatusSofUnexpected;
-          saturating_increment(st.stream_errors);
+          beat_errors = 1;
         }
         if (beat.last != 0 && c != st.in_w - 1) {
           st.flags |= hw::kStatusEolEarly;
-          saturating_increment(st.stream_errors);
+          beat_errors = beat_errors + 1;
           st.line_short = true;
         }
         if (beat.last == 0 && c == st.in_w - 1) {
           st.flags |= hw::kStatusEolMissing;
-          saturating_increment(st.stream_errors);
+          beat_errors = beat_errors + 1;
         }
+        saturating_add(st.stream_errors, beat_errors);
         px = unpack(beat.data);
       }
-      buffer_.write(static_cast<unsigned>(t) & 1u, st.wslot, c, px);
+      Buffer::write(mem, static_cast<unsigned>(t) & 1u, st.wslot, c, px);
     }
     // ---- output side: corrected pixel (t - L, c) ----
     const int y_out = t - st.lat;
     if (y_out >= 0 && y_out < st.out_h && c < st.out_w) {
       const LutWord w = s_lut.read();
-      const Word px = correct(w, st);
+      const Word px = correct(w, st, mem);
       Beat beat;
       beat.data = pack(px);
       beat.keep = -1;
@@ -213,7 +240,9 @@ class LutCore {
 
  private:
   /// Address and fetch the 2x2 window of one LUT coordinate in row period t, interpolate.
-  Word correct(LutWord w, FrameState& st) const {
+  /// Inlined into clock() (and so into the II = 1 loop), like clock() itself.
+  static Word correct(LutWord w, FrameState& st, const LineMem& mem) {
+    LDC_PRAGMA(HLS inline)
     const int t = st.t;
     const int rows = st.rows;
     const int in_w = st.in_w;
@@ -252,10 +281,10 @@ class LutCore {
         if (inside) ++n_inside;
         if (inside && !row_ready) any_late = true;
         const bool fetch = inside && row_ready;
-        bank_val[rp][cp] = fetch
-                               ? buffer_.read(static_cast<unsigned>(rp), static_cast<unsigned>(cp),
-                                              Slot(slot), HalfCol(col >> 1))
-                               : border;
+        bank_val[rp][cp] =
+            fetch ? Buffer::read(mem, static_cast<unsigned>(rp), static_cast<unsigned>(cp),
+                                 Slot(slot), HalfCol(col >> 1))
+                  : border;
       }
     }
     if (any_late) {
@@ -281,8 +310,6 @@ class LutCore {
     const Word w11 = bank_val[ry ^ 1u][rx ^ 1u];
     return Interp::pixel(w00, w01, w10, w11, Interp::weight(fx), Interp::weight(fy));
   }
-
-  Buffer buffer_;
 };
 
 }  // namespace ldc

@@ -98,8 +98,9 @@ class MeshGen {
     const int in_h = sizes.in_height.to_int();
     const int m = r.log2_spacing.to_int();
     if (m < hw::kMeshMinLog2 || m > hw::kMeshMaxLog2) {
+      const GenPixels pixels = sizes.out_width * sizes.out_height;
     bad_config_loop:
-      for (int i = 0; i < out_w * out_h; ++i) {
+      for (GenPixels i = 0; i < pixels; ++i) {
         LDC_PRAGMA(HLS pipeline II = 1)
         LDC_PRAGMA(HLS loop_tripcount max = 4194304)
         s_lut.write(Pack::outside());
@@ -128,11 +129,11 @@ class MeshGen {
     }
 
     const int row_len = out_w > cols ? out_w : cols;
-    const int total = out_h * row_len;
+    const GenPixels total = sizes.out_height * ap_uint<hw::kDimBits>(row_len);
     int c = 0, v = 0, j = 0;
     Slot s0 = 0, s1 = 1, s2 = 2;  // slots of node rows j, j+1, j+2
   frame_loop:
-    for (int i = 0; i < total; ++i) {
+    for (GenPixels i = 0; i < total; ++i) {
       LDC_PRAGMA(HLS pipeline II = 1)
       LDC_PRAGMA(HLS loop_tripcount max = 4194304)
       LDC_PRAGMA(HLS dependence variable = buf_ inter false)
@@ -188,13 +189,6 @@ class MeshGen {
       }
     }
     return true;
-  }
-
-  /// One frame for a core with registers `cfg` (the top's binding).
-  template <int kMaxW, int kMaxH, int kMaxRows, class Px>
-  bool frame(const Regs& r, const CoreConfig<Px>& cfg, hls::stream<NodeWord>& s_mesh,
-             hls::stream<LutWord>& s_lut) {
-    return run(r, gen_sizes(cfg), core_accepts<kMaxW, kMaxH, kMaxRows>(cfg), s_mesh, s_lut);
   }
 
  private:

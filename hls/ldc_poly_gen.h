@@ -61,13 +61,12 @@ class PolyGen {
   /// not run, see core_accepts).
   static void run(const Regs& r, const GenSizes& sizes, bool enable, hls::stream<LutWord>& s_lut) {
     const int out_w = sizes.out_width.to_int();
-    const int out_h = sizes.out_height.to_int();
     const int in_w = sizes.in_width.to_int();
     const int in_h = sizes.in_height.to_int();
-    const int total = enable ? out_w * out_h : 0;
+    const GenPixels total = enable ? GenPixels(sizes.out_width * sizes.out_height) : GenPixels(0);
     Pixel u = 0, v = 0;
   pixel_loop:
-    for (int i = 0; i < total; ++i) {
+    for (GenPixels i = 0; i < total; ++i) {
       LDC_PRAGMA(HLS pipeline II = 1)
       LDC_PRAGMA(HLS loop_tripcount max = 4194304)
       s_lut.write(eval(u, v, r, in_w, in_h));
@@ -78,12 +77,6 @@ class PolyGen {
         u = u + 1;
       }
     }
-  }
-
-  /// One frame for a core with registers `cfg` (the top's binding: sizes and enable from cfg).
-  template <int kMaxW, int kMaxH, int kMaxRows, class Px>
-  static void frame(const Regs& r, const CoreConfig<Px>& cfg, hls::stream<LutWord>& s_lut) {
-    run(r, gen_sizes(cfg), core_accepts<kMaxW, kMaxH, kMaxRows>(cfg), s_lut);
   }
 };
 

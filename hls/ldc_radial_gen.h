@@ -100,13 +100,12 @@ class RadialGen {
     if (!enable) return;
     load_table(table);
     const int out_w = sizes.out_width.to_int();
-    const int out_h = sizes.out_height.to_int();
     const int in_w = sizes.in_width.to_int();
     const int in_h = sizes.in_height.to_int();
-    const int total = out_w * out_h;
+    const GenPixels total = sizes.out_width * sizes.out_height;
     Pixel u = 0, v = 0;
   pixel_loop:
-    for (int i = 0; i < total; ++i) {
+    for (GenPixels i = 0; i < total; ++i) {
       LDC_PRAGMA(HLS pipeline II = 1)
       LDC_PRAGMA(HLS loop_tripcount max = 4194304)
       s_lut.write(eval(u, v, r, in_w, in_h));
@@ -117,13 +116,6 @@ class RadialGen {
         u = u + 1;
       }
     }
-  }
-
-  /// One frame for a core with registers `cfg` (the top's binding).
-  template <int kMaxW, int kMaxH, int kMaxRows, class Px>
-  void frame(const Regs& r, const Entry table[static_cast<unsigned>(kEntries)],
-             const CoreConfig<Px>& cfg, hls::stream<LutWord>& s_lut) {
-    run(r, table, gen_sizes(cfg), core_accepts<kMaxW, kMaxH, kMaxRows>(cfg), s_lut);
   }
 
  private:

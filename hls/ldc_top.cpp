@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Thin top: interface pragmas and the static core instance that owns the line buffer.
+// Thin top: interface pragmas around one call of the core (which owns its line buffer).
 #include "ldc_top.h"
 
 #include "ldc_pragma.h"
@@ -13,6 +13,5 @@ void ldc_top(hls::stream<ldc::TopCore::Beat>& s_video, hls::stream<ldc::TopCore:
   LDC_PRAGMA(HLS interface mode = s_axilite port = cfg bundle = ctrl)
   LDC_PRAGMA(HLS interface mode = s_axilite port = status bundle = ctrl)
   LDC_PRAGMA(HLS interface mode = s_axilite port = return bundle = ctrl)
-  static ldc::TopCore core;
-  core.run_frame(s_video, s_lut, m_video, cfg, status);
+  ldc::TopCore::run_frame(s_video, s_lut, m_video, cfg, status);
 }

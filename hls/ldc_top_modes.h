@@ -21,24 +21,35 @@ using TopMeshGen = MeshGen<TopPrecision, hw::MeshFormatDefault>;
 /// radial: kEntries clocks of table load) is hidden whenever L x max(W_in, W_out) exceeds it;
 /// otherwise the core waits on the FIFO for that many clocks once per frame.
 constexpr int kTopLutFifoDepth = 64;
+
+/// First dataflow process of the mode tops: hands each later process its own copy of what it
+/// reads (the core its CoreConfig, the generator its sizes and enable), so no struct is read by
+/// two processes of the region.
+inline void fork_config(const CoreConfig<TopPixel>& cfg, CoreConfig<TopPixel>& core_cfg,
+                        GenSizes& sizes, bool& enable) {
+  core_cfg = cfg;
+  sizes = gen_sizes(cfg);
+  enable = core_accepts<hw::kMaxWidth, hw::kMaxHeight, hw::kMaxLineRows>(cfg);
+}
 }  // namespace ldc
 
-/// --mode poly: video in/out on AXI4-Stream, generator and core registers on AXI4-Lite.
+/// --mode poly: video in/out on AXI4-Stream, generator and core registers on AXI4-Lite. The
+/// registers come by value and are `stable` (constant while a frame runs).
 void ldc_top_poly(hls::stream<ldc::TopCore::Beat>& s_video,
-                  hls::stream<ldc::TopCore::Beat>& m_video, const ldc::TopPolyGen::Regs& gen,
-                  const ldc::CoreConfig<ldc::TopPixel>& cfg, ldc::CoreStatus& status);
+                  hls::stream<ldc::TopCore::Beat>& m_video, const ldc::TopPolyGen::Regs gen,
+                  const ldc::CoreConfig<ldc::TopPixel> cfg, ldc::CoreStatus& status);
 
 /// --mode radial: as ldc_top_poly, plus the radial table (AXI4-Lite memory, loaded per frame).
 void ldc_top_radial(
     hls::stream<ldc::TopCore::Beat>& s_video, hls::stream<ldc::TopCore::Beat>& m_video,
-    const ldc::TopRadialGen::Regs& gen,
+    const ldc::TopRadialGen::Regs gen,
     const ldc::TopRadialGen::Entry table[static_cast<unsigned>(ldc::TopRadialGen::kEntries)],
-    const ldc::CoreConfig<ldc::TopPixel>& cfg, ldc::CoreStatus& status);
+    const ldc::CoreConfig<ldc::TopPixel> cfg, ldc::CoreStatus& status);
 
 /// --mode mesh: mesh nodes on their own AXI4-Stream (s_mesh, row-major, from a DMA or ROM).
 /// gen_flags gets hw::kStatusConfigError when the log2 spacing register is out of range.
 void ldc_top_mesh(hls::stream<ldc::TopCore::Beat>& s_video,
                   hls::stream<ldc::TopMeshGen::NodeWord>& s_mesh,
-                  hls::stream<ldc::TopCore::Beat>& m_video, const ldc::TopMeshGen::Regs& gen,
-                  const ldc::CoreConfig<ldc::TopPixel>& cfg, ldc::CoreStatus& status,
+                  hls::stream<ldc::TopCore::Beat>& m_video, const ldc::TopMeshGen::Regs gen,
+                  const ldc::CoreConfig<ldc::TopPixel> cfg, ldc::CoreStatus& status,
                   ap_uint<32>& gen_flags);

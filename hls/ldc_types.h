@@ -68,4 +68,12 @@ inline void saturating_increment(ap_uint<W>& c) {
   if (c != ap_uint<W>(~ap_uint<W>(0))) c = c + 1;
 }
 
+/// c + n, saturating at the maximum: one adder and one compare, for a counter that can count
+/// several events in one clock (instead of a chain of increments).
+template <int W, int N>
+inline void saturating_add(ap_uint<W>& c, ap_uint<N> n) {
+  const ap_uint<W + 1> sum = c + n;
+  c = sum[W] ? ap_uint<W>(~ap_uint<W>(0)) : ap_uint<W>(sum);
+}
+
 }  // namespace ldc

@@ -173,7 +173,11 @@ HlsRun run_typed(const cv::Mat& src, const QuantizedLut& lut, const CoreRegister
   hls::stream<typename Core::LutWord> s_lut("s_lut");
   hls::stream<typename Core::Beat> m_video("m_video");
   const CoreConfig<Px> cfg = make_config<Px>(src, lut, regs);
-  auto core = std::make_unique<Core>();  // the line buffer is megabytes: never on the stack
+  // The row-period driver's own line buffer (run_frame declares its own): megabytes, so on the
+  // heap, never on the stack.
+  struct LineStore {
+    typename Core::LineMem mem;
+  };
   CoreStatus status;
   std::size_t produced = 0;
   const std::size_t out_total =
@@ -191,16 +195,18 @@ HlsRun run_typed(const cv::Mat& src, const QuantizedLut& lut, const CoreRegister
   if (whole_frame) {
     for (int v = 0; v < src.rows; ++v) push_source_row<Core>(src, v, s_video);
     for (int v = 0; v < lut.height; ++v) push_lut_row<Core>(lut, v, s_lut);
-    core->run_frame(s_video, s_lut, m_video, cfg, status);
+    Core::run_frame(s_video, s_lut, m_video, cfg, status);
     drain();
   } else {
+    auto store = std::make_unique<LineStore>();
     typename Core::FrameState st;
-    if (core->begin_frame(cfg, st)) {
+    if (Core::begin_frame(cfg, st)) {
       for (int t = 0; t < st.period_rows; ++t) {
         if (t < src.rows) push_source_row<Core>(src, t, s_video);
         const int y = t - st.lat;
         if (y >= 0 && y < lut.height) push_lut_row<Core>(lut, y, s_lut);
-        for (int c = 0; c < st.period_cols; ++c) core->clock(st, s_video, s_lut, m_video);
+        for (int c = 0; c < st.period_cols; ++c)
+          Core::clock(st, store->mem, s_video, s_lut, m_video);
         drain();
       }
     }

@@ -4,7 +4,6 @@
 
 #include <array>
 #include <cmath>
-#include <memory>
 #include <utility>
 
 #include "hls/ldc_core.h"
@@ -49,8 +48,7 @@ HlsRun run_core(const cv::Mat& src, const QuantizedLut& lut, const CoreRegisters
   cfg.latency_rows = regs.latency_rows;
   cfg.border = regs.border;
   CoreStatus st;
-  auto core = std::make_unique<Core>();
-  core->run_frame(s_video, s_lut, m_video, cfg, st);
+  Core::run_frame(s_video, s_lut, m_video, cfg, st);
   HlsRun run;
   run.status.flags = static_cast<std::uint32_t>(st.flags.to_uint64());
   run.status.schedule_violations = st.schedule_violations.to_uint64();

@@ -360,6 +360,25 @@ TEST(CoreStatus, WhollyOutsideGivesBorderAndCounts) {
   EXPECT_EQ(cv::countNonZero(run.image != 201), 0);
 }
 
+// The one-adder counter update the core uses where a beat can carry two stream errors.
+TEST(CoreStatus, SaturatingAddClampsAtMax) {
+  ap_uint<4> c = 0b1100;
+  saturating_add(c, ap_uint<2>(2));
+  EXPECT_EQ(c.to_uint(), 0b1110u);  // max - 1
+  saturating_add(c, ap_uint<2>(1));
+  EXPECT_EQ(c.to_uint(), 0b1111u);  // max
+  saturating_add(c, ap_uint<2>(2));
+  EXPECT_EQ(c.to_uint(), 0b1111u);  // stays at max, no wrap
+  ap_uint<4> d = 0b1110;
+  saturating_add(d, ap_uint<2>(3));
+  EXPECT_EQ(d.to_uint(), 0b1111u);  // max - 1 + 3 clamps
+  saturating_add(d, ap_uint<2>(0));
+  EXPECT_EQ(d.to_uint(), 0b1111u);
+  ap_uint<4> z = 0;
+  saturating_add(z, ap_uint<2>(0));
+  EXPECT_EQ(z.to_uint(), 0u);
+}
+
 TEST(CoreStatus, CapacityExceededIsConfigError) {
   const int w = 40, h = 30;
   const cv::Mat src = test_image(w, h, CV_8UC1, 4u);
@@ -412,9 +431,8 @@ StreamRun run_edited_stream(int w, int h, Edit edit) {
   cfg.line_rows = 3;
   cfg.latency_rows = 2;
   cfg.border = 0;
-  auto core = std::make_unique<Core8>();
   StreamRun r;
-  core->run_frame(in, lut, out, cfg, r.status);
+  Core8::run_frame(in, lut, out, cfg, r.status);
   r.out_beats = out.size();
   return r;
 }
@@ -452,6 +470,23 @@ TEST(CoreStream, EarlyTlastPadsTheLineAndFlags) {
   EXPECT_NE(r.status.flags.to_uint64() & hw::kStatusEolEarly, 0u);
   EXPECT_EQ(r.status.flags.to_uint64() & hw::kStatusEolMissing, 0u);
   EXPECT_EQ(r.status.in_pixels.to_uint64(), 128u - 6u);
+  EXPECT_EQ(r.out_beats, 128u);
+}
+
+TEST(CoreStream, TwoErrorsOnOneBeatCountTwice) {
+  // The first beat has no SOF and an early TLAST: two stream errors on one clock, counted by one
+  // saturating add; line 0 is padded after it.
+  const StreamRun r = run_edited_stream(16, 8, [](int k, Core8::Beat& b) {
+    if (k == 0) {
+      b.user = 0;
+      b.last = 1;
+    }
+    return k == 0 || k >= 16;
+  });
+  EXPECT_NE(r.status.flags.to_uint64() & hw::kStatusSofMissing, 0u);
+  EXPECT_NE(r.status.flags.to_uint64() & hw::kStatusEolEarly, 0u);
+  EXPECT_EQ(r.status.stream_errors.to_uint64(), 2u);
+  EXPECT_EQ(r.status.in_pixels.to_uint64(), 128u - 15u);
   EXPECT_EQ(r.out_beats, 128u);
 }
 
