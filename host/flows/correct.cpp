@@ -106,11 +106,10 @@ void check_border(const CorrectOptions& opt, const LoadedCore& core, PixelKind k
 }
 
 void check_accounting(const HlsRun& run) {
-  if (run.lut_words_left != 0 || run.video_beats_left != 0 || run.reads_while_empty != 0)
+  if (run.lut_words_left != 0 || run.video_beats_left != 0)
     throw Error("internal: stream accounting mismatch (LUT left " +
                     std::to_string(run.lut_words_left) + ", video left " +
-                    std::to_string(run.video_beats_left) + ", empty reads " +
-                    std::to_string(run.reads_while_empty) + ")",
+                    std::to_string(run.video_beats_left) + ")",
                 Error::kHardware);
 }
 
