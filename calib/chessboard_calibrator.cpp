@@ -16,6 +16,7 @@
 #include "calib/overlay.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
+#include "host/util/image_io.h"
 #include "host/util/stats.h"
 
 namespace ldc {
@@ -271,6 +272,7 @@ std::vector<ChessboardView> detect_chessboard_files(const std::vector<std::strin
   for (const std::string& path : paths) {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw Error(path + ": no such image file", Error::kInput);
+    check_image_file(path);  // a truncated view is refused, not detected along the cut
     cv::Mat image;
     try {
       image = cv::imread(path, cv::IMREAD_GRAYSCALE);

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "host/util/error.h"
+#include "host/util/image_io.h"
 #include "host/util/stats.h"
 #include "host/util/timing.h"
 
@@ -237,6 +238,7 @@ DotsCalibration calibrate_dots(const cv::Mat& image, const DotsCalibrationOption
 
 DotsCalibration calibrate_dots_file(const std::string& path,
                                     const DotsCalibrationOptions& options) {
+  check_image_file(path);
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);

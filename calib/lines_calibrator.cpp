@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "host/util/error.h"
+#include "host/util/image_io.h"
 #include "host/util/stats.h"
 #include "host/util/timing.h"
 
@@ -851,6 +852,7 @@ LinesCalibration calibrate_lines(const cv::Mat& image, const LinesCalibrationOpt
 
 LinesCalibration calibrate_lines_file(const std::string& path,
                                       const LinesCalibrationOptions& options) {
+  check_image_file(path);
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_ANYDEPTH);

@@ -6,6 +6,9 @@ add_library(ldc_cli STATIC
   cmd_correct.cpp cmd_generate.cpp cmd_modes_report.cpp cmd_render_target.cpp cmd_report.cpp
   cmd_simulate.cpp cmd_sweep.cpp cmd_vectors.cpp simulate.cpp)
 target_link_libraries(ldc_cli PUBLIC ldc_calib ldc_rtl ldc_host CLI11::CLI11 ldc::project)
+# `report` and `report-modes` default to data in (or beside) the source tree, whatever the cwd.
+set_source_files_properties(cmd_report.cpp cmd_modes_report.cpp PROPERTIES
+  COMPILE_DEFINITIONS LDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_precompile_headers(ldc_cli PRIVATE
   <CLI/CLI.hpp> <nlohmann/json.hpp> <opencv2/core.hpp> <string> <vector>)
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "calib/chessboard_calibrator.h"
+#include "cli/commands.h"
 #include "host/lens/lens_io.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
@@ -100,10 +101,14 @@ void add_calibrate_chessboard_command(CLI::App& calibrate) {
   auto* dir = cmd->add_option("--images-dir", a->images_dir,
                               "Folder of views (png jpg jpeg bmp tif tiff pgm ppm)");
   images->excludes(dir);
-  cmd->add_option("--out", a->out, "Lens file to write (ldc JSON)")->required();
-  cmd->add_option("--report", a->report, "JSON report: per-view residuals, poses, corners");
+  cmd->add_option("--out", a->out, "Lens file to write (ldc JSON)")
+      ->required()
+      ->check(output_file());
+  cmd->add_option("--report", a->report, "JSON report: per-view residuals, poses, corners")
+      ->check(output_file());
   cmd->add_option("--overlay-dir", a->overlay_dir,
-                  "Write <view>_overlay.png per view: corners and magnified residuals");
+                  "Write <view>_overlay.png per view: corners and magnified residuals")
+      ->check(output_dir());
   cmd->add_flag("--drop-outliers", a->drop_outliers, "Re-calibrate once without outlier views");
   cmd->add_option("--outlier-factor", a->outlier_factor,
                   "Outlier: view rms > max(F x median, median + 3 x 1.4826 x MAD)")

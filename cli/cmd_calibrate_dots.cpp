@@ -97,11 +97,16 @@ void add_calibrate_dots_command(CLI::App& calibrate) {
   CLI::App* cmd = calibrate.add_subcommand(
       "dots", "Calibrate a radial (discorpy) model from one dot-pattern image (Vo et al. 2015)");
   cmd->add_option("--image", a->image, "Dot-pattern image")->required();
-  cmd->add_option("--out", a->out, "Lens file to write (ldc JSON, kind radial)")->required();
+  cmd->add_option("--out", a->out, "Lens file to write (ldc JSON, kind radial)")
+      ->required()
+      ->check(output_file());
   cmd->add_option("--report", a->report,
-                  "JSON report: detection, lines, coefficients, residuals per line and per dot");
-  cmd->add_option("--plot", a->plot, "PNG: residual vs radius after correction");
-  cmd->add_option("--plot-before", a->plot_before, "PNG: residual vs radius before correction");
+                  "JSON report: detection, lines, coefficients, residuals per line and per dot")
+      ->check(output_file());
+  cmd->add_option("--plot", a->plot, "PNG: residual vs radius after correction")
+      ->check(output_image());
+  cmd->add_option("--plot-before", a->plot_before, "PNG: residual vs radius before correction")
+      ->check(output_image());
   cmd->add_option("--export-discorpy", a->export_discorpy,
                   "Also write the discorpy coefficient text (xcenter, ycenter, factor0..n)");
   cmd->add_option("--num-coef", o.fit.num_coef, "Backward polynomial coefficients k0..k(n-1)")

@@ -100,11 +100,15 @@ void add_calibrate_lines_command(CLI::App& calibrate) {
                   "Line-grid image (dark or bright thin lines, near-horizontal and near-vertical)")
       ->required();
   cmd->add_option("--out", a->out, "Lens file to write (ldc JSON, kind radial {1, 0, k1, 0, k2})")
-      ->required();
+      ->required()
+      ->check(output_file());
   cmd->add_option("--report", a->report,
-                  "JSON report: extraction, lines, guess, fit, residuals per line and per point");
-  cmd->add_option("--plot", a->plot, "PNG: residual vs radius after correction");
-  cmd->add_option("--plot-before", a->plot_before, "PNG: residual vs radius before correction");
+                  "JSON report: extraction, lines, guess, fit, residuals per line and per point")
+      ->check(output_file());
+  cmd->add_option("--plot", a->plot, "PNG: residual vs radius after correction")
+      ->check(output_image());
+  cmd->add_option("--plot-before", a->plot_before, "PNG: residual vs radius before correction")
+      ->check(output_image());
   cmd->add_option("--objective", a->objective,
                   "straight (sum of squared distances from best-fit lines) | parallel (Cho's E = "
                   "(E1 + E2) / 2)")

@@ -20,8 +20,12 @@ void add_coords_command(CLI::App& app) {
       "Write the source coordinate the coordinate generator produces for every output pixel "
       "(exact fixed-point values; the far-outside code appears as its value -2^(I-1))");
   cmd->add_option("--config", *cfg, "core.json")->required();
-  cmd->add_option("--out-x", *ox, "x coordinates, 32-bit float TIFF")->required();
-  cmd->add_option("--out-y", *oy, "y coordinates, 32-bit float TIFF")->required();
+  cmd->add_option("--out-x", *ox, "x coordinates, 32-bit float TIFF")
+      ->required()
+      ->check(output_image());
+  cmd->add_option("--out-y", *oy, "y coordinates, 32-bit float TIFF")
+      ->required()
+      ->check(output_image());
   cmd->callback([cfg, ox, oy]() {
     const LoadedCore core = load_core(*cfg);
     const DenseMap m = lut_values(core.lut);

@@ -26,8 +26,11 @@ void add_correct_command(CLI::App& app) {
   cmd->add_option("--config", a->config, "core.json written by ldc generate")->required();
   cmd->add_option("--in", a->in, "Input image (PNG/PGM/PPM/TIFF/JPEG; 8/16-bit, mono/RGB)")
       ->required();
-  cmd->add_option("--out", a->out, "Corrected image (format from the extension)")->required();
-  cmd->add_option("--report", a->report, "Write a JSON report (error statistics, N, L, memory)");
+  cmd->add_option("--out", a->out, "Corrected image (format from the extension)")
+      ->required()
+      ->check(output_image());
+  cmd->add_option("--report", a->report, "Write a JSON report (error statistics, N, L, memory)")
+      ->check(output_file());
   cmd->add_option(
          "--model", a->model,
          "Which model runs the frame: hls (C simulation) or rtl (cycle-level model; same pixels)")

@@ -180,7 +180,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_flag("--clip", args->clip,
                 "Clip a folding (non-monotonic) model at its largest valid radius instead of "
                 "refusing");
-  cmd->add_option("--out", args->out, "Output directory")->required();
+  cmd->add_option("--out", args->out, "Output directory")->required()->check(output_dir());
   cmd->callback([args]() { run(*args); });
 }
 

@@ -281,9 +281,11 @@ void run(const ModesArgs& a) {
 
 void add_modes_report_command(CLI::App& app) {
   auto a = std::make_shared<ModesArgs>();
-  a->image_1080p = "../shared/data/discorpy/laptop_camera_test_image.jpg";
-  a->lens_real = "vectors/demo/left_intrinsics.yml";
-  a->image_real = "vectors/demo/left01.jpg";
+  // Defaults are anchored at the source tree, not the current directory (README commands work
+  // from any directory).
+  a->image_1080p = LDC_SOURCE_DIR "/../shared/data/discorpy/laptop_camera_test_image.jpg";
+  a->lens_real = LDC_SOURCE_DIR "/vectors/demo/left_intrinsics.yml";
+  a->image_real = LDC_SOURCE_DIR "/vectors/demo/left01.jpg";
   CLI::App* cmd = app.add_subcommand(
       "report-modes",
       "Accuracy and cost of the lut, poly, radial and mesh modes on the 1080p barrel, a real lens "
@@ -295,8 +297,8 @@ void add_modes_report_command(CLI::App& app) {
   cmd->add_option("--lens", a->lens_real, "Real lens file")->capture_default_str();
   cmd->add_option("--image", a->image_real, "Image taken with that lens (synthetic if absent)")
       ->capture_default_str();
-  cmd->add_option("--out", a->out_json, "Write the table as JSON");
-  cmd->add_option("--markdown", a->out_md, "Write the tables as Markdown");
+  cmd->add_option("--out", a->out_json, "Write the table as JSON")->check(output_file());
+  cmd->add_option("--markdown", a->out_md, "Write the tables as Markdown")->check(output_file());
   cmd->callback([a]() { run(*a); });
 }
 

@@ -11,6 +11,7 @@
 
 #include "calib/overlay.h"
 #include "calib/target_renderer.h"
+#include "cli/commands.h"
 #include "host/lens/lens_io.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
@@ -189,7 +190,9 @@ void add_render_target_command(CLI::App& app) {
   cmd->add_option("--blur", a->blur, "Gaussian blur sigma, px")->capture_default_str();
   cmd->add_option("--noise", a->noise, "Gaussian noise sigma, grey levels")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Noise seed (0 = random, printed)")->capture_default_str();
-  cmd->add_option("--out", a->out, "Image to write (format from the extension)")->required();
+  cmd->add_option("--out", a->out, "Image to write (format from the extension)")
+      ->required()
+      ->check(output_image());
   cmd->add_option("--truth", a->truth, "JSON with the true feature positions");
   cmd->callback([a]() { run(*a); });
 }

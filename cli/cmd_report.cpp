@@ -30,6 +30,7 @@ using nlohmann::json;
 
 struct ReportArgs {
   std::string image_1080p, lens_real, image_real, out;
+  bool image_1080p_is_default = true;
 };
 
 cv::Mat opencv_fixed_remap(const cv::Mat& src, const DenseMap& m) {
@@ -81,9 +82,17 @@ json run_case(const std::string& name, const cv::Mat& src, const DenseMap& exact
 void run(const ReportArgs& a) {
   json cases = json::array();
   {
-    cv::Mat img = read_image(a.image_1080p);
+    // The default natural image lives beside the repository (../shared/data); a fresh clone
+    // without it uses the image the repository ships, resized, and says so.
+    std::string image_1080p = a.image_1080p;
+    if (a.image_1080p_is_default && !std::filesystem::exists(image_1080p)) {
+      image_1080p = a.image_real;
+      std::printf("note: %s absent; using %s for the 1080p case\n", a.image_1080p.c_str(),
+                  image_1080p.c_str());
+    }
+    cv::Mat img = read_image(image_1080p);
     if (img.channels() == 3) cv::cvtColor(img, img, cv::COLOR_BGR2GRAY);
-    if (img.depth() != CV_8U) throw Error(a.image_1080p + ": need an 8-bit image", Error::kInput);
+    if (img.depth() != CV_8U) throw Error(image_1080p + ": need an 8-bit image", Error::kInput);
     cv::Mat src;
     cv::resize(img, src, cv::Size(1920, 1080), 0, 0, cv::INTER_AREA);
     LensModel lens;
@@ -94,7 +103,7 @@ void run(const ReportArgs& a) {
     lens.brown = {-0.3, 0.1, 0, 0, 0, 0, 0, 0};
     const DenseMap exact = compute_backward_map(lens, make_output_geometry(lens, {}));
     cases.push_back(run_case("1920x1080 barrel (f=1000, k1=-0.3, k2=0.1), image " +
-                                 std::filesystem::path(a.image_1080p).filename().string(),
+                                 std::filesystem::path(image_1080p).filename().string(),
                              src, exact));
   }
   {
@@ -121,17 +130,21 @@ void run(const ReportArgs& a) {
 
 void add_report_command(CLI::App& app) {
   auto a = std::make_shared<ReportArgs>();
-  a->image_1080p = "../shared/data/discorpy/laptop_camera_test_image.jpg";
-  a->lens_real = "vectors/demo/left_intrinsics.yml";
-  a->image_real = "vectors/demo/left01.jpg";
+  // Defaults are anchored at the source tree, not the current directory (README commands work
+  // from any directory).
+  a->image_1080p = LDC_SOURCE_DIR "/../shared/data/discorpy/laptop_camera_test_image.jpg";
+  a->lens_real = LDC_SOURCE_DIR "/vectors/demo/left_intrinsics.yml";
+  a->image_real = LDC_SOURCE_DIR "/vectors/demo/left01.jpg";
   CLI::App* cmd = app.add_subcommand(
       "report", "Accuracy table: ldc presets vs cv::remap against the f64 reference");
   cmd->add_option("--image-1080p", a->image_1080p,
-                  "Natural image, resized to 1920x1080 grey, for the barrel case")
-      ->capture_default_str();
+                  "Natural image, resized to 1920x1080 grey, for the barrel case (default: the "
+                  "shared discorpy image, or --image if that is absent)")
+      ->capture_default_str()
+      ->each([a](const std::string&) { a->image_1080p_is_default = false; });
   cmd->add_option("--lens", a->lens_real, "Real lens file")->capture_default_str();
   cmd->add_option("--image", a->image_real, "Image taken with that lens")->capture_default_str();
-  cmd->add_option("--out", a->out, "Write the table as JSON");
+  cmd->add_option("--out", a->out, "Write the table as JSON")->check(output_file());
   cmd->callback([a]() { run(*a); });
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/commands.h"
 #include "cli/simulate.h"
 #include "host/util/error.h"
 
@@ -26,8 +27,9 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out-ready", a->out_ready,
                   "Output TREADY: always, random:P[:SEED] or periodic:ON:OFF[:PHASE]")
       ->capture_default_str();
-  cmd->add_option("--vcd", a->vcd, "Write a VCD trace of the ports and main registers");
-  cmd->add_option("--report", a->report, "Write the JSON report");
+  cmd->add_option("--vcd", a->vcd, "Write a VCD trace of the ports and main registers")
+      ->check(output_file());
+  cmd->add_option("--report", a->report, "Write the JSON report")->check(output_file());
   cmd->add_flag("--check-hls", a->check_hls,
                 "Also run the HLS model on every frame and count differing samples");
   cmd->add_option("--lut-fifo", a->params.lut_fifo_depth, "LUT prefetch FIFO depth (words)")

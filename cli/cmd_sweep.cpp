@@ -99,9 +99,11 @@ void run(const SweepArgs& a) {
   const SweepResult r = run_sweep(rq);
   write_sweep(r, a.out);
   std::cout << "ldc sweep: " << r.points.size() << " formats -> " << a.out
-            << "/sweep.csv, sweep.json, sweep.png\n  " << r.verdict << "\n";
+            << "/sweep.csv, sweep.json, sweep.png\n";
+  // The verdict is printed once: as the error message when no format meets the bounds (exit 6).
   if (r.cheapest < 0 && (rq.max_coord_error || rq.max_pixel_error))
     throw Error(r.verdict, Error::kBound);
+  std::cout << "  " << r.verdict << "\n";
 }
 
 }  // namespace
@@ -136,7 +138,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--border", a->border, "Border value")->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the synthetic mono8 test frame")
       ->capture_default_str();
-  cmd->add_option("--out", a->out, "Output directory")->required();
+  cmd->add_option("--out", a->out, "Output directory")->required()->check(output_dir());
   cmd->callback([a]() { run(*a); });
 }
 

@@ -15,7 +15,7 @@ void add_vectors_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "vectors", "Regenerate golden vectors (inputs, core.json, ROMs, expected outputs, manifest)");
   cmd->add_option("--recipe", *recipe, "Recipe JSON (vectors/recipe.json)")->required();
-  cmd->add_option("--out", *out, "Output directory")->required();
+  cmd->add_option("--out", *out, "Output directory")->required()->check(output_dir());
   cmd->callback([recipe, out]() {
     const auto names = generate_vectors(*recipe, *out);
     std::cout << "ldc vectors: " << names.size() << " cases -> " << *out << "/manifest.json\n";

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "cli/commands.h"
 #include "host/util/error.h"
@@ -29,6 +30,24 @@ int main(int argc, char** argv) {
   ldc::cli::add_calibrate_chessboard_command(*calibrate);
   ldc::cli::add_calibrate_dots_command(*calibrate);
   ldc::cli::add_calibrate_lines_command(*calibrate);
+  // A mistyped command word: name it (CLI11 alone says only that a subcommand is required).
+  for (int i = 1; i < argc && i < 3; ++i) {
+    const std::string word = argv[i];
+    const CLI::App& parent = i == 1 ? app : *calibrate;
+    if (i == 2 && std::string(argv[1]) != "calibrate") break;
+    if (word.empty() || word[0] == '-') break;
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : parent.get_subcommands({})) {
+      known = known || sub->get_name() == word;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "ldc: error: unknown command '" << word << "' (commands"
+                << (i == 2 ? " of calibrate" : "") << ": " << names << ")\n";
+      return ldc::Error::kUsage;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

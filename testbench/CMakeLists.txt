@@ -56,13 +56,15 @@ ldc_test(rtl_model/test_rtl_generators ldc_rtl)
 ldc_test(rtl_model/test_rtl_model ldc_rtl)
 ldc_test(rtl_model/test_rtl_streams ldc_rtl)
 ldc_test(cli/test_rtl_timing ldc_cli)
+ldc_test(host/util/test_image_io ldc_util)
 ldc_test(host/util/test_sha256 ldc_util)
 ldc_test(calib/test_target_renderer ldc_calib)
 # libsystemc needs an sc_main, which only the oracle test defines.
 target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
-foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines)
+foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines bad_image_files
+         bad_paths bad_values)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/cli/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
             ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})

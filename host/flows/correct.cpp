@@ -45,12 +45,9 @@ cv::Mat image_for_format(const cv::Mat& img, PixelKind kind, const std::string& 
   cv::Mat out;
   switch (kind) {
     case PixelKind::kMono8:
-      if (img.depth() != CV_8U) break;
-      if (img.channels() == 3)
-        cv::cvtColor(img, out, cv::COLOR_BGR2GRAY);
-      else
-        out = img;
-      return out;
+      // A colour image into a mono core is refused, not silently converted to grey.
+      if (img.depth() != CV_8U || img.channels() != 1) break;
+      return img;
     case PixelKind::kRgb8:
       if (img.depth() != CV_8U) break;
       if (img.channels() == 1)

@@ -13,6 +13,7 @@
 
 #include "host/util/error.h"
 #include "host/util/file_util.h"
+#include "host/util/image_io.h"
 
 namespace ldc {
 namespace {
@@ -48,7 +49,7 @@ std::string type_name(int type) {
 }
 
 cv::Mat read_tiff(const std::string& path) {
-  read_file_bytes(path);  // a missing or unreadable file gets the project's message
+  check_image_file(path);  // missing, a directory, truncated: the project's message
   cv::Mat m;
   try {
     m = cv::imread(path, cv::IMREAD_UNCHANGED);

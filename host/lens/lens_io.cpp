@@ -36,6 +36,10 @@ std::string cv_reason(const cv::Exception& e) {
 
 using nlohmann::json;
 
+// A lens file's image side at or above this is a typo, not a sensor (an input error naming the
+// file); sizes between the core's capacity (hls/ldc_config.h) and this are capacity errors.
+constexpr int kAbsurdImageSide = 1 << 16;
+
 std::string fmt(double v) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.10g", v);
@@ -194,9 +198,10 @@ LensModel lens_from_opencv(const std::string& text, const std::string& path,
     fail(path, std::string("key '") + (w ? "image_height" : "image_width") +
                    "' is missing (give both image_width and image_height, or neither)");
   if (w) {
-    if (*w <= 0 || *h <= 0)
-      fail(path, "keys 'image_width'/'image_height' must be positive, they are " +
-                     std::to_string(*w) + "x" + std::to_string(*h));
+    if (*w <= 0 || *h <= 0 || *w >= kAbsurdImageSide || *h >= kAbsurdImageSide)
+      fail(path, "keys 'image_width'/'image_height' must be positive and below " +
+                     std::to_string(kAbsurdImageSide) + ", they are " + std::to_string(*w) + "x" +
+                     std::to_string(*h));
     lens.image_width = *w;
     lens.image_height = *h;
   }
@@ -401,8 +406,8 @@ LensModel lens_from_json(const nlohmann::json& doc, const std::string& origin) {
   if (const auto size = doc.find("image_size"); size != doc.end()) {
     if (!size->is_array() || size->size() != 2 || !(*size)[0].is_number_integer() ||
         !(*size)[1].is_number_integer() || (*size)[0].get<long long>() <= 0 ||
-        (*size)[1].get<long long>() <= 0 || (*size)[0].get<long long>() > 1000000 ||
-        (*size)[1].get<long long>() > 1000000)
+        (*size)[1].get<long long>() <= 0 || (*size)[0].get<long long>() >= kAbsurdImageSide ||
+        (*size)[1].get<long long>() >= kAbsurdImageSide)
       fail(origin, "key 'image_size' must be [width, height] with positive integers, it is " +
                        size->dump());
     lens.image_width = (*size)[0].get<int>();

@@ -57,6 +57,9 @@ void atomic_write_text(const std::string& path, const std::string& text) {
 }
 
 std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw Error(path + ": is a directory (a file was expected)", Error::kInput);
   std::ifstream f(path, std::ios::binary);
   if (!f) throw Error(path + ": cannot open: " + std::strerror(errno), Error::kInput);
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)),
@@ -68,6 +71,44 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
 std::string read_file_text(const std::string& path) {
   const auto bytes = read_file_bytes(path);
   return std::string(bytes.begin(), bytes.end());
+}
+
+namespace {
+fs::path parent_of(const std::string& path) {
+  const fs::path p = fs::path(path).lexically_normal();
+  fs::path dir = p.has_filename() ? p.parent_path() : p.parent_path().parent_path();
+  return dir.empty() ? fs::path(".") : dir;
+}
+}  // namespace
+
+void check_output_file(const std::string& path) {
+  if (path.empty()) throw Error("empty output file name", Error::kOutput);
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw Error(path + ": is a directory (an output file was expected)", Error::kOutput);
+  const fs::path dir = parent_of(path);
+  if (!fs::exists(dir, ec))
+    throw Error(path + ": output directory " + dir.string() +
+                    " does not exist (ldc creates no parent directories)",
+                Error::kOutput);
+  if (!fs::is_directory(dir, ec))
+    throw Error(path + ": " + dir.string() + " is not a directory", Error::kOutput);
+}
+
+void check_output_dir(const std::string& path) {
+  if (path.empty()) throw Error("empty output directory name", Error::kOutput);
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    if (!fs::is_directory(path, ec))
+      throw Error(path + ": exists and is not a directory (an output directory was expected)",
+                  Error::kOutput);
+    return;
+  }
+  const fs::path dir = parent_of(path);
+  if (!fs::is_directory(dir, ec))
+    throw Error(path + ": parent directory " + dir.string() +
+                    " does not exist (ldc creates only the last level of an output directory)",
+                Error::kOutput);
 }
 
 void make_directories(const std::string& path) {

@@ -21,6 +21,13 @@ void atomic_write_bytes(const std::string& path, const std::vector<std::uint8_t>
 std::vector<std::uint8_t> read_file_bytes(const std::string& path);
 std::string read_file_text(const std::string& path);
 
+/// The output-path rule of every ldc command (README "Output paths"), checked when the command
+/// line is parsed, before any work: an output file's directory must exist and the file must not
+/// be a directory; an output directory may be missing (it is created) but its parent must exist.
+/// ldc::Error (kOutput, exit 8) naming the path otherwise.
+void check_output_file(const std::string& path);
+void check_output_dir(const std::string& path);
+
 /// Creates a directory (and parents); ldc::Error if it cannot.
 void make_directories(const std::string& path);
 

@@ -8,6 +8,7 @@
 #include "calib/discorpy_io.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
+#include "testbench/shared_data.h"
 
 namespace ldc {
 namespace {
@@ -22,7 +23,7 @@ std::string out_dir() {
 
 TEST(DiscorpyIo, ReadsColonFileShippedWithDotPattern05) {
   const std::string path = kData + "/coef_dot_05.txt";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample data absent: " << path;
+  LDC_REQUIRE_SHARED_FILE(path);
   const DiscorpyCoefficients c = read_discorpy_coefficients(path);
   EXPECT_DOUBLE_EQ(c.xcenter, 588.692801577);
   EXPECT_DOUBLE_EQ(c.ycenter, 462.092631791);
@@ -36,7 +37,7 @@ TEST(DiscorpyIo, ReadsColonFileShippedWithDotPattern05) {
 
 TEST(DiscorpyIo, EqualsFileRoundTripsByteForByte) {
   const std::string path = kData + "/perseverance_Sol0_coefficients.txt";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample data absent: " << path;
+  LDC_REQUIRE_SHARED_FILE(path);
   const std::string text = read_file_text(path);
   const DiscorpyCoefficients c = parse_discorpy_coefficients(text, path);
   EXPECT_DOUBLE_EQ(c.xcenter, 750.0);
@@ -50,7 +51,7 @@ TEST(DiscorpyIo, EqualsFileRoundTripsByteForByte) {
 
 TEST(DiscorpyIo, ColonFileRoundTripsThroughWriteAndRead) {
   const std::string path = kData + "/coef_dot_05.txt";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample data absent: " << path;
+  LDC_REQUIRE_SHARED_FILE(path);
   const DiscorpyCoefficients c = read_discorpy_coefficients(path);
   const std::string out = out_dir() + "/coef_dot_05_rewritten.txt";
   write_discorpy_coefficients(c, out);

@@ -16,6 +16,7 @@
 #include "calib/residual_plot.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
+#include "testbench/shared_data.h"
 
 namespace ldc {
 namespace {
@@ -301,7 +302,7 @@ TEST(DotsCalibrator, UnreadableFileIsAnInputError) {
 
 TEST(DotsCalibrator, RealDotPattern01MeetsDiscorpyResiduals) {
   const std::string path = LDC_SOURCE_DIR "/../shared/data/discorpy/dot_pattern_01.jpg";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample data absent: " << path;
+  LDC_REQUIRE_SHARED_FILE(path);
   const DotsCalibration c = calibrate_dots_file(path);
   std::printf(
       "%zu dots, %zu + %zu lines, %d outliers; centre (%.3f, %.3f); after: hor max %.3f mean %.4f, "
@@ -332,7 +333,7 @@ TEST(DotsCalibrator, RealDotPattern01MeetsDiscorpyResiduals) {
 // its published centre to 1 px, and the residuals stay within discorpy's published ones.
 TEST(DotsCalibrator, RealDotPattern01DiscorpyCentreWithinOnePixel) {
   const std::string path = LDC_SOURCE_DIR "/../shared/data/discorpy/dot_pattern_01.jpg";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample data absent: " << path;
+  LDC_REQUIRE_SHARED_FILE(path);
   DotsCalibrationOptions opt;
   opt.discorpy_center = true;
   const DotsCalibration c = calibrate_dots_file(path, opt);

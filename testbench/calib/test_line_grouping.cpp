@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "calib/line_grouping.h"
+#include "testbench/shared_data.h"
 
 namespace ldc {
 namespace {
@@ -153,7 +154,7 @@ TEST(LineGrouping, ResidualDotRemovalDropsTheOffDot) {
 TEST(LineGrouping, DiscorpyFisheyeGroupingPoints) {
   // discorpy's tests/test_preprocessing.py: 27 horizontal lines of 37 points, 37 vertical of 27.
   const std::string path = LDC_SOURCE_DIR "/../shared/data/discorpy/test_grouping_points.csv";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "sample data absent: " << path;
+  LDC_REQUIRE_SHARED_FILE(path);
   std::ifstream in(path);
   std::string line;
   std::vector<cv::Point2d> pts;

@@ -20,6 +20,7 @@
 #include "host/lens/backward_map.h"
 #include "host/lens/lens_io.h"
 #include "host/util/error.h"
+#include "testbench/shared_data.h"
 
 namespace ldc {
 namespace {
@@ -387,8 +388,7 @@ std::string real_image() {
 }
 
 TEST(LinesCalibrator, DiscorpyLinePattern01Residuals) {
-  if (!std::filesystem::exists(LDC_SOURCE_DIR "/../shared/data"))
-    GTEST_SKIP() << "no /work/shared/data";
+  LDC_REQUIRE_SHARED_FILE(real_image());
   const LinesCalibration c = calibrate_lines_file(real_image());
   std::printf("%s\n", c.extraction.describe().c_str());
   std::printf("centre (%.2f, %.2f) from %s (%.2f, %.2f); k1 %.6g k2 %.6g\n", c.model.center.x,

@@ -135,6 +135,139 @@ EOF2
       --objective curvy
     echo "ok: calibrate lines"
     ;;
+  bad_image_files)
+    # Truncated or corrupt images are refused (exit 3, naming the file), never decoded into a
+    # partly grey picture; nothing is written.
+    generate
+    wpng="$src/testbench/cli/write_png.py"
+    head -c 2000 "$img" >"$work/trunc.jpg"
+    expect_error 3 "trunc.jpg: truncated JPEG" -- "$ldc" correct --config "$work/core/core.json" \
+      --in "$work/trunc.jpg" --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    python3 "$wpng" "$work/g8.png" 640 480 8 1 || fail "write_png"
+    "$ldc" correct --config "$work/core/core.json" --in "$work/g8.png" --out "$work/g8_out.png" \
+      >/dev/null || fail "a complete PNG was refused"
+    head -c "$(($(wc -c <"$work/g8.png") / 2))" "$work/g8.png" >"$work/trunc.png"
+    expect_error 3 "trunc.png: truncated PNG" -- "$ldc" correct --config "$work/core/core.json" \
+      --in "$work/trunc.png" --out "$work/x.png"
+    cp "$work/g8.png" "$work/flipped.png"
+    printf '\x55' | dd of="$work/flipped.png" bs=1 seek=60 conv=notrunc 2>/dev/null
+    expect_error 3 "flipped.png: corrupt PNG (CRC mismatch" -- "$ldc" correct \
+      --config "$work/core/core.json" --in "$work/flipped.png" --out "$work/x.png"
+    "$ldc" render-target --kind dots --lens "$lens" --pitch 40 --out "$work/target.tif" >/dev/null \
+      || fail "render-target .tif"
+    head -c "$(($(wc -c <"$work/target.tif") / 2))" "$work/target.tif" >"$work/trunc.tif"
+    expect_error 3 "trunc.tif: truncated TIFF" -- "$ldc" correct --config "$work/core/core.json" \
+      --in "$work/trunc.tif" --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    # A 16-bit PNG into an 8-bit core, an RGB image into a mono core: refused, not converted.
+    "$ldc" generate --lens "$lens" --pixel mono8 --out "$work/mono8" >/dev/null || fail "generate mono8"
+    python3 "$wpng" "$work/g16.png" 640 480 16 1 || fail "write_png 16"
+    expect_error 3 "g16.png: image (1 channel(s), 16-bit) cannot feed pixel format mono8" -- \
+      "$ldc" correct --config "$work/mono8/core.json" --in "$work/g16.png" --out "$work/x.png"
+    python3 "$wpng" "$work/rgb.png" 640 480 8 3 || fail "write_png rgb"
+    expect_error 3 "rgb.png: image (3 channel(s), 8-bit) cannot feed pixel format mono8" -- \
+      "$ldc" correct --config "$work/mono8/core.json" --in "$work/rgb.png" --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    # The calibrators read through the same check: a truncated chessboard view is refused.
+    expect_error 3 "trunc.jpg: truncated JPEG" -- "$ldc" calibrate chessboard --pattern 9x6 \
+      --images "$img" "$work/trunc.jpg" --out "$work/lens.json"
+    [ ! -e "$work/lens.json" ] || fail "a refused calibration wrote its lens file"
+    expect_error 3 "trunc.png: truncated PNG" -- "$ldc" calibrate dots --image "$work/trunc.png" \
+      --out "$work/lens.json"
+    expect_error 3 "trunc.png: truncated PNG" -- "$ldc" calibrate lines --image "$work/trunc.png" \
+      --out "$work/lens.json"
+    echo "ok: bad image files"
+    ;;
+  bad_paths)
+    # A directory where a file is expected: input error naming it.
+    generate
+    expect_error 3 "is a directory" -- "$ldc" generate --lens "$work" --out "$work/o"
+    expect_error 3 "core: is a directory" -- "$ldc" correct --config "$work/core" --in "$img" \
+      --out "$work/x.png"
+    expect_error 3 "is a directory" -- "$ldc" correct --config "$work/core/core.json" --in "$work" \
+      --out "$work/x.png"
+    # The output-path rule (README "Output paths"): an output file's directory must exist, an output
+    # directory's parent must exist; checked before any work, exit 8 naming the path.
+    expect_error 8 "nodir/x.png: output directory" -- "$ldc" correct --config "$work/core/core.json" \
+      --in "$img" --out "$work/nodir/x.png"
+    expect_error 8 "nodir/r.json: output directory" -- "$ldc" correct \
+      --config "$work/core/core.json" --in "$img" --out "$work/x.png" --report "$work/nodir/r.json"
+    [ ! -e "$work/x.png" ] || fail "correct wrote its image although the report path was refused"
+    expect_error 8 "x.foo: no image format" -- "$ldc" correct --config "$work/core/core.json" \
+      --in "$img" --out "$work/x.foo"
+    expect_error 8 "is a directory" -- "$ldc" correct --config "$work/core/core.json" --in "$img" \
+      --out "$work/core"
+    expect_error 8 "a/b/c: parent directory" -- "$ldc" generate --lens "$lens" --out "$work/a/b/c"
+    [ ! -e "$work/a" ] || fail "generate created missing parents"
+    expect_error 8 "nodir/v/w: parent directory" -- "$ldc" vectors --recipe "$src/vectors/recipe.json" \
+      --out "$work/nodir/v/w"
+    expect_error 8 "nodir/s/t: parent directory" -- "$ldc" sweep --lens "$lens" --out "$work/nodir/s/t"
+    expect_error 8 "nodir/x.tif: output directory" -- "$ldc" coords --config "$work/core/core.json" \
+      --out-x "$work/nodir/x.tif" --out-y "$work/y.tif"
+    expect_error 8 "nodir/s.json: output directory" -- "$ldc" simulate --config "$work/core/core.json" \
+      --timing 640x480p60 --report "$work/nodir/s.json"
+    expect_error 8 "nodir/t.png: output directory" -- "$ldc" render-target --kind dots --lens "$lens" --pitch 40 \
+      --out "$work/nodir/t.png"
+    expect_error 8 "nodir/l.json: output directory" -- "$ldc" calibrate dots --image "$img" \
+      --out "$work/nodir/l.json"
+    expect_error 8 "nodir/l.json: output directory" -- "$ldc" calibrate chessboard --pattern 9x6 \
+      --images "$img" --out "$work/nodir/l.json"
+    expect_error 8 "nodir/m.md: output directory" -- "$ldc" report-modes --markdown "$work/nodir/m.md"
+    expect_error 8 "nodir/r.json: output directory" -- "$ldc" report --out "$work/nodir/r.json"
+    # A mistyped command word is named.
+    expect_error 2 "unknown command 'genrate'" -- "$ldc" genrate --lens "$lens"
+    expect_error 2 "unknown command 'chesboard'" -- "$ldc" calibrate chesboard --images "$img"
+    echo "ok: bad paths"
+    ;;
+  bad_values)
+    # NaN / infinite coefficients and absurd sizes in a lens file: exit 3 naming the file.
+    lens_with() {  # lens_with FILE WIDTH HEIGHT K1
+      cat >"$1" <<EOF3
+%YAML:1.0
+---
+image_width: $2
+image_height: $3
+camera_matrix: !!opencv-matrix
+   rows: 3
+   cols: 3
+   dt: d
+   data: [ 300., 0., 320., 0., 300., 240., 0., 0., 1. ]
+distortion_coefficients: !!opencv-matrix
+   rows: 5
+   cols: 1
+   dt: d
+   data: [ $4, 0.01, 0., 0., 0. ]
+EOF3
+    }
+    lens_with "$work/nan.yml" 640 480 .nan
+    expect_error 3 "nan.yml" -- "$ldc" generate --lens "$work/nan.yml" --out "$work/o"
+    lens_with "$work/inf.yml" 640 480 .inf
+    expect_error 3 "inf.yml" -- "$ldc" generate --lens "$work/inf.yml" --out "$work/o"
+    for size in "0 480" "-640 480" "640 0" "1000000 480" "640 1000000" "65536 480"; do
+      set -- $size
+      lens_with "$work/size.yml" "$1" "$2" -0.1
+      expect_error 3 "size.yml" -- "$ldc" generate --lens "$work/size.yml" --out "$work/o"
+    done
+    [ ! -e "$work/o/core.json" ] || fail "a refused lens left a core.json"
+    # A plausible sensor larger than the compiled core: exit 5 (capacity), naming the limit.
+    lens_with "$work/big.yml" 4096 480 -0.1
+    expect_error 5 "exceeds kMaxWidth = 2048" -- "$ldc" generate --lens "$work/big.yml" --out "$work/o"
+    [ ! -e "$work/o/core.json" ] || fail "a refused lens left a core.json"
+    for size in 0x480 -640x480 640x; do
+      expect_error 2 "out-size" -- "$ldc" generate --lens "$lens" --out-size "$size" --out "$work/o"
+    done
+    expect_error 5 "exceeds kMaxWidth" -- "$ldc" generate --lens "$lens" --out-size 1000000x480 \
+      --out "$work/o"
+    [ ! -e "$work/o/core.json" ] || fail "a refused generate left a core.json"
+    # A bound no format meets: exit 6, the verdict printed once (it was printed twice).
+    out="$("$ldc" sweep --lens "$lens" --max-coord-error 0.000001 --coord-frac 4..5 \
+      --out "$work/sweep" 2>&1)"; rc=$?
+    [ "$rc" -eq 6 ] || fail "sweep: expected exit 6, got $rc: $out"
+    [ "$(grep -c "no format in the swept range meets" <<<"$out")" -eq 1 ] \
+      || fail "sweep: the exit-6 verdict is not printed exactly once: $out"
+    echo "ok: bad values"
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 exit 0

@@ -12,6 +12,7 @@
 #include "host/lens/lens_io.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
+#include "testbench/shared_data.h"
 
 namespace ldc {
 namespace {
@@ -236,7 +237,7 @@ TEST(LensIoDiscorpy, ColonAndEqualsSpellings) {
 
 TEST(LensIoDiscorpy, SharedDataFiles) {
   const std::string dir = LDC_SOURCE_DIR "/../shared/data/discorpy";
-  if (!fs::exists(dir)) GTEST_SKIP() << dir << " absent";
+  LDC_REQUIRE_SHARED_FILE(dir);
   const LensModel a = load_lens(dir + "/coef_dot_05.txt");
   EXPECT_EQ(a.xcenter, 588.692801577);
   EXPECT_EQ(a.radial.size(), 5u);
