@@ -20,7 +20,8 @@ namespace ldc {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
+namespace {
+std::pair<int, int> parse_size_text(const std::string& text, const std::string& option) {
   const auto x = text.find_first_of("xX");
   try {
     if (x == std::string::npos) throw std::invalid_argument("no x");
@@ -33,6 +34,18 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& optio
     throw Error(option + ": expected WxH with positive integers, got '" + text + "'",
                 Error::kUsage);
   }
+}
+}  // namespace
+
+std::pair<int, int> parse_size(const std::string& text, const std::string& option) {
+  const std::pair<int, int> size = parse_size_text(text, option);
+  // Checked here, before a map of the requested size is computed (10^6 columns took minutes).
+  if (size.first > hw::kMaxWidth || size.second > hw::kMaxHeight)
+    throw Error(option + ": " + text +
+                    " exceeds kMaxWidth x kMaxHeight = " + std::to_string(hw::kMaxWidth) + "x" +
+                    std::to_string(hw::kMaxHeight) + " (hls/ldc_config.h)",
+                Error::kCapacity);
+  return size;
 }
 
 namespace {
