@@ -34,8 +34,15 @@ void add_correct_command(CLI::App& app) {
   cmd->add_option("--out", a->out,
                   "Corrected image or video (format from the extension; video: .avi MJPG, "
                   ".mp4/.m4v/.mov mp4v, .mkv MJPG)")
-      ->required();
-  cmd->add_option("--report", a->report, "Write a JSON report (error statistics, N, L, memory)");
+      ->required()
+      ->check(CLI::Validator(
+          [](std::string& path) {
+            // A video container is checked by its writer; an image needs a writable extension.
+            return is_video_path(path) ? output_file()(path) : output_image()(path);
+          },
+          "IMAGE|VIDEO"));
+  cmd->add_option("--report", a->report, "Write a JSON report (error statistics, N, L, memory)")
+      ->check(output_file());
   cmd->add_option("--model", a->model,
                   "Which model runs the frame: fast (bit-exact engine), hls (C simulation) or rtl "
                   "(cycle-level model); all give the same pixels")
