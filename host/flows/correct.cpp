@@ -224,7 +224,9 @@ void progress_bar(int done, int total) {
 }
 
 CorrectResult correct_video(const CorrectOptions& opt, const LoadedCore& core) {
-  cv::VideoCapture cap(opt.input);
+  // FFmpeg explicitly: OpenCV's default probing tries GStreamer first, whose plugin scan is slow,
+  // prints errors for a file it cannot read and leaks inside libusb (LeakSanitizer sees it).
+  cv::VideoCapture cap(opt.input, cv::CAP_FFMPEG);
   if (!cap.isOpened()) throw Error(opt.input + ": cannot open the video", Error::kInput);
   if (!opt.output.empty() && !is_video_path(opt.output))
     throw Error(opt.output + ": a video input needs a video output (.avi, .mp4, .m4v, .mov, .mkv)",
@@ -269,7 +271,7 @@ CorrectResult correct_video(const CorrectOptions& opt, const LoadedCore& core) {
     process(nullptr);
   } else {
     atomic_write(opt.output, [&](const std::string& tmp) {
-      cv::VideoWriter writer(tmp, fourcc_for(opt.output), fps_in,
+      cv::VideoWriter writer(tmp, cv::CAP_FFMPEG, fourcc_for(opt.output), fps_in,
                              cv::Size(core.lut.width, core.lut.height), true);
       if (!writer.isOpened())
         throw Error(opt.output + ": cannot open a video writer (OpenCV has no encoder for " +
