@@ -10,7 +10,7 @@
 // running min / max of the current block are registers, so the block-column RAM is read on a
 // block's first column and written on its last (different addresses on consecutive clocks).
 // Results: registers latched at the end of the frame, double-buffered (the histogram as two
-// banks, the readable one swapped at end of frame; the new accumulation bank is cleared in the
+// banks, the readable one swapped at end of frame; the next accumulation bank is cleared in the
 // vertical blanking, 2^bits clocks: clear_accumulator()).
 // II = 1 per pixel. The histogram is a read-modify-write with a one-entry forwarding register
 // (repeated bins add in the register); Q-formats of every register in hw::StatsFormat.
