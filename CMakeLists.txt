@@ -6,6 +6,16 @@ project(ldc VERSION 0.1.0 LANGUAGES CXX)
 option(LDC_WERROR "Treat warnings in project code as errors" ON)
 option(LDC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LDC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+# Checks of the sources themselves (include layering, formatting, the HLS subset, RTL lint, a
+# small Yosys synthesis) give the same answer whatever the compiler flags, so the sanitizer tree
+# does not run them a second time.
+if(LDC_SANITIZE)
+  set(ldc_source_checks_default OFF)
+else()
+  set(ldc_source_checks_default ON)
+endif()
+option(LDC_SOURCE_CHECKS "Register the source checks (layers, format, HLS subset, RTL lint/synth)"
+       ${ldc_source_checks_default})
 set(LDC_VENDOR_HLS_INCLUDE "" CACHE PATH
     "Folder holding vendor ap_int.h / ap_fixed.h (Xilinx's, or a Vitis include dir) to build the core against instead of hls/emu; empty = hls/emu")
 

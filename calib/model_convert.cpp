@@ -57,7 +57,9 @@ std::vector<double> fit_radial(const std::vector<double>& r, const std::vector<d
     }
     b(j) = target[static_cast<std::size_t>(j)] / scale;
   }
-  const Eigen::VectorXd c = a.bdcSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(b);
+  // Column-pivoting QR: the scaled Vandermonde columns are well conditioned, and an SVD solver
+  // costs minutes of compile time under the sanitizers for no accuracy this fit can use.
+  const Eigen::VectorXd c = a.colPivHouseholderQr().solve(b);
   std::vector<double> k(static_cast<std::size_t>(num_coef));
   for (int i = 0; i < num_coef; ++i) k[static_cast<std::size_t>(i)] = c(i) / std::pow(scale, i);
   return k;

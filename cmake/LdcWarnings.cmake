@@ -14,7 +14,12 @@ add_library(ldc_sanitize INTERFACE)
 add_library(ldc::sanitize ALIAS ldc_sanitize)
 if(LDC_SANITIZE)
   target_compile_options(ldc_sanitize INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    # After the build type's -O2 -g, so these win: -O1 is what the sanitizers are documented
+    # with, and with line tables only (-g1) a report still names file and line while the build
+    # costs half the CPU time of -O2 -g (measured on host/hw/coord_modes_mesh.cpp: 48.5 s ->
+    # 23.3 s) -- the AddressSanitizer tree is the largest part of CI on two cores.
+    -O1 -g1)
   target_link_options(ldc_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -40,6 +40,8 @@ add_library(ldc_hls_selfcheck OBJECT ${LDC_HLS_SELFCHECK_SOURCES} ldc_top.cpp ld
 target_link_libraries(ldc_hls_selfcheck PRIVATE ldc_hls ldc_warnings ldc_sanitize)
 set_target_properties(ldc_hls_selfcheck PROPERTIES CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON)
 
-add_test(NAME HlsSubset.NoHeapExceptionsStlOrFloat
-         COMMAND ${CMAKE_COMMAND} -DHLS_DIR=${CMAKE_CURRENT_SOURCE_DIR}
-                 -P ${PROJECT_SOURCE_DIR}/cmake/check_hls_subset.cmake)
+if(LDC_SOURCE_CHECKS)
+  add_test(NAME HlsSubset.NoHeapExceptionsStlOrFloat
+           COMMAND ${CMAKE_COMMAND} -DHLS_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_hls_subset.cmake)
+endif()

@@ -15,28 +15,32 @@ add_test(NAME Rtl.ConfigPackageInSync
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ldc_config_pkg.sv
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_config_pkg.cmake)
 
-find_program(LDC_IVERILOG iverilog)
-if(LDC_IVERILOG)
-  add_test(NAME Rtl.IcarusCompiles
-           COMMAND ${LDC_IVERILOG} -g2012 -Wall -o ${CMAKE_CURRENT_BINARY_DIR}/ldc_core_top.vvp
-                   ${LDC_RTL_SOURCES})
-else()
-  message(WARNING "iverilog not found: Rtl.IcarusCompiles is not registered (scripts/setup installs it)")
-endif()
+if(LDC_SOURCE_CHECKS)
+  find_program(LDC_IVERILOG iverilog)
+  if(LDC_IVERILOG)
+    add_test(NAME Rtl.IcarusCompiles
+             COMMAND ${LDC_IVERILOG} -g2012 -Wall -o ${CMAKE_CURRENT_BINARY_DIR}/ldc_core_top.vvp
+                     ${LDC_RTL_SOURCES})
+  else()
+    message(WARNING "iverilog not found: Rtl.IcarusCompiles is not registered (scripts/setup installs it)")
+  endif()
 
-find_program(LDC_YOSYS yosys)
-if(LDC_YOSYS)
-  add_test(NAME Rtl.YosysSynthSmall
-           COMMAND ${PROJECT_SOURCE_DIR}/scripts/synth --small --out ${CMAKE_CURRENT_BINARY_DIR}/synth_small)
-  set_tests_properties(Rtl.YosysSynthSmall PROPERTIES TIMEOUT 600)
-else()
-  message(WARNING "yosys not found: Rtl.YosysSynthSmall is not registered (scripts/setup installs it)")
+  find_program(LDC_YOSYS yosys)
+  if(LDC_YOSYS)
+    add_test(NAME Rtl.YosysSynthSmall
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/synth --small --out ${CMAKE_CURRENT_BINARY_DIR}/synth_small)
+    set_tests_properties(Rtl.YosysSynthSmall PROPERTIES TIMEOUT 600)
+  else()
+    message(WARNING "yosys not found: Rtl.YosysSynthSmall is not registered (scripts/setup installs it)")
+  endif()
 endif()
 
 find_package(verilator QUIET HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
 if(verilator_FOUND)
-  add_test(NAME Rtl.VerilatorLint
-           COMMAND ${VERILATOR_BIN} --lint-only -Wall -sv --top-module ldc_core_top ${LDC_RTL_SOURCES})
+  if(LDC_SOURCE_CHECKS)
+    add_test(NAME Rtl.VerilatorLint
+             COMMAND ${VERILATOR_BIN} --lint-only -Wall -sv --top-module ldc_core_top ${LDC_RTL_SOURCES})
+  endif()
   # ldc_verilog: ldc_core_top Verilated once per pixel format and precision of the golden vectors
   # (class Vldc_<pixel>_<preset>; hls/ldc_config.h: default F = B = 11, opencv F = B = 5), all in
   # one library so the Verilator runtime is linked once. -O1 and one thread: the build stays

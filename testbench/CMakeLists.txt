@@ -94,25 +94,27 @@ endif()
 # Architecture checks (docs/architecture.md): includes run one way, and no two public headers
 # define the same name (the whole public API in one translation unit: a second definition of a
 # class in one namespace is a compile error here instead of a silent ODR violation at link time).
-add_test(NAME Architecture.IncludesRunOneWay
-         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
-file(GLOB_RECURSE LDC_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/hls/ldc_*.h ${PROJECT_SOURCE_DIR}/host/*.h ${PROJECT_SOURCE_DIR}/calib/*.h
-  ${PROJECT_SOURCE_DIR}/rtl_model/*.h ${PROJECT_SOURCE_DIR}/cli/*.h)
-set(LDC_ALL_HEADERS_TU "// Generated: every public header of the project in one translation unit.\n")
-foreach(hdr ${LDC_PUBLIC_HEADERS})
-  string(APPEND LDC_ALL_HEADERS_TU "#include \"${hdr}\"\n")
-endforeach()
-file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp CONTENT "${LDC_ALL_HEADERS_TU}")
-add_library(ldc_all_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
-target_link_libraries(ldc_all_headers PRIVATE ldc_cli)
-find_program(LDC_CLANG_FORMAT clang-format)
-if(LDC_CLANG_FORMAT)
-  add_test(NAME Style.ClangFormat
-           COMMAND ${PROJECT_SOURCE_DIR}/cmake/check_format.sh ${PROJECT_SOURCE_DIR})
-else()
-  message(WARNING "clang-format not found: Style.ClangFormat is not registered (scripts/setup installs it)")
+if(LDC_SOURCE_CHECKS)
+  add_test(NAME Architecture.IncludesRunOneWay
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+  file(GLOB_RECURSE LDC_PUBLIC_HEADERS CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/hls/ldc_*.h ${PROJECT_SOURCE_DIR}/host/*.h ${PROJECT_SOURCE_DIR}/calib/*.h
+    ${PROJECT_SOURCE_DIR}/rtl_model/*.h ${PROJECT_SOURCE_DIR}/cli/*.h)
+  set(LDC_ALL_HEADERS_TU "// Generated: every public header of the project in one translation unit.\n")
+  foreach(hdr ${LDC_PUBLIC_HEADERS})
+    string(APPEND LDC_ALL_HEADERS_TU "#include \"${hdr}\"\n")
+  endforeach()
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp CONTENT "${LDC_ALL_HEADERS_TU}")
+  add_library(ldc_all_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/all_headers.cpp)
+  target_link_libraries(ldc_all_headers PRIVATE ldc_cli)
+  find_program(LDC_CLANG_FORMAT clang-format)
+  if(LDC_CLANG_FORMAT)
+    add_test(NAME Style.ClangFormat
+             COMMAND ${PROJECT_SOURCE_DIR}/cmake/check_format.sh ${PROJECT_SOURCE_DIR})
+  else()
+    message(WARNING "clang-format not found: Style.ClangFormat is not registered (scripts/setup installs it)")
+  endif()
 endif()
 
 # The Verilated RTL against the cycle model (rtl/CMakeLists.txt builds the cores when verilator
