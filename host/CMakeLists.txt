@@ -28,7 +28,8 @@ ldc_library(ldc_analysis
   DEPS ldc_lens)
 ldc_library(ldc_hw
   SOURCES hw/coord_modes.cpp hw/coord_modes_mesh.cpp hw/coord_modes_poly.cpp
-          hw/coord_modes_radial.cpp hw/line_plan.cpp hw/lut.cpp hw/regmap.cpp
+          hw/coord_modes_radial.cpp hw/fast_generators.cpp hw/line_plan.cpp hw/lut.cpp
+          hw/regmap.cpp
   DEPS ldc_lens ldc::hls)
 ldc_library(ldc_fit
   SOURCES fit/fit_common.cpp fit/fit_mesh.cpp fit/fit_poly.cpp fit/fit_radial.cpp

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "hls/ldc_config.h"
+#include "host/hw/fast_generators.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -281,7 +282,7 @@ MeshFit quantize_mesh(const MeshModel& model, const DenseMap& exact, const GenFo
   if (saturated > 0)
     out.report.notes.push_back(std::to_string(saturated) + " mesh nodes saturated to Q" +
                                std::to_string(w.offset_int) + "." + std::to_string(w.offset_frac));
-  out.lut = run_mesh_generator(out.params, fmt);
+  out.lut = fast_mesh_generator(out.params, fmt);  // = run_mesh_generator, any format
   out.report.quantized =
       generator_coord_error(exact, out.lut, out.params.in_width, out.params.in_height);
   if (out.report.quantized.stats.max > max_coord_error)

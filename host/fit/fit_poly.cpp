@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "host/hw/fast_generators.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -138,7 +139,7 @@ RadialFit quantize_poly(const PolyModel& m, const DenseMap& exact, const GenForm
   out.params.ox = raw[static_cast<std::size_t>(l.ox)];
   out.params.oy = raw[static_cast<std::size_t>(l.oy)];
 
-  out.lut = run_poly_generator(out.params, fmt);
+  out.lut = fast_poly_generator(out.params, fmt);  // = run_poly_generator, any format
   out.report.quantized =
       generator_coord_error(exact, out.lut, out.params.in_width, out.params.in_height);
   if (out.report.quantized.stats.max > max_coord_error)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host/hw/fast_generators.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -156,7 +157,7 @@ RadialFit quantize_radial(const RadialModel& m, const DenseMap& exact, const Gen
     if (step + 1 < rest.size())
       theta = lawson_fit(l.n, m.rows, m.regularizer, 0, fixed, qvalue, &m.weights).theta;
   }
-  out.lut = run_radial_generator(out.params, fmt);
+  out.lut = fast_radial_generator(out.params, fmt);  // = run_radial_generator, any format
   out.report.quantized =
       generator_coord_error(exact, out.lut, out.params.in_width, out.params.in_height);
   if (out.report.quantized.stats.max > max_coord_error)

@@ -1,0 +1,385 @@
+// SPDX-License-Identifier: Apache-2.0
+// Runtime-format coordinate generators: the HLS generators' integer arithmetic, stage by stage.
+#include "host/hw/fast_generators.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hls/ldc_config.h"
+#include "host/util/bits.h"
+#include "host/util/error.h"
+#include "host/util/parallel.h"
+
+namespace ldc {
+
+namespace {
+
+using i64 = std::int64_t;
+
+/// v * 2^-s rounded half up (floor(v 2^-s + 1/2)), as ap_fixed AP_RND; s <= 0 is an exact shift
+/// left.
+i64 round_shift(i64 v, int s) {
+  if (s <= 0) return static_cast<i64>(static_cast<std::uint64_t>(v) << -s);
+  return (v + (i64{1} << (s - 1))) >> s;  // arithmetic shift = floor
+}
+/// AP_SAT of a signed `bits`-bit register.
+i64 sat_signed(i64 v, int bits) {
+  const i64 hi = (i64{1} << (bits - 1)) - 1;
+  const i64 lo = -(i64{1} << (bits - 1));
+  return v > hi ? hi : v < lo ? lo : v;
+}
+/// AP_SAT of an unsigned `bits`-bit register.
+i64 sat_unsigned(i64 v, int bits) {
+  const i64 hi = (i64{1} << bits) - 1;
+  return v > hi ? hi : v < 0 ? 0 : v;
+}
+/// Exact change of fraction bits from `from` to `to` (to >= from).
+i64 align(i64 v, int from, int to) {
+  return static_cast<i64>(static_cast<std::uint64_t>(v) << (to - from));
+}
+
+// detail::set_raw's checks and messages (host/hw/gen_formats.h).
+void check_signed(i64 raw, int bits, int int_bits, const char* name) {
+  if (raw < -(i64{1} << (bits - 1)) || raw > (i64{1} << (bits - 1)) - 1)
+    throw Error(std::string("register ") + name + ": raw value " + std::to_string(raw) +
+                    " does not fit its signed " + std::to_string(bits) + "-bit Q" +
+                    std::to_string(int_bits) + "." + std::to_string(bits - int_bits) + " format",
+                Error::kInput);
+}
+void check_unsigned(i64 raw, int bits, int int_bits, const char* name) {
+  if (raw < 0 || raw > (i64{1} << bits) - 1)
+    throw Error(std::string("register ") + name + ": raw value " + std::to_string(raw) +
+                    " does not fit its unsigned " + std::to_string(bits) + "-bit UQ" +
+                    std::to_string(int_bits) + "." + std::to_string(bits - int_bits) + " format",
+                Error::kInput);
+}
+void check_field(i64 raw, int bits, const char* name) {
+  if (raw < 0 || raw > (i64{1} << bits) - 1)
+    throw Error(std::string("register ") + name + ": value " + std::to_string(raw) +
+                    " does not fit its " + std::to_string(bits) + "-bit field",
+                Error::kInput);
+}
+void check_sizes(int out_w, int out_h, int in_w, int in_h) {
+  check_field(out_w, hw::kDimBits, "out_width");
+  check_field(out_h, hw::kDimBits, "out_height");
+  check_field(in_w, hw::kDimBits, "in_width");
+  check_field(in_h, hw::kDimBits, "in_height");
+}
+
+/// CoordPack<Precision>: the Q{kGenWideIntBits}.{F} position -> LUT coordinate or outside.
+struct Packer {
+  int f = 0, wide_bits = 0, in_w = 0, in_h = 0;
+  i64 outside = 0;
+  Packer(int frac, int src_w, int src_h)
+      : f(frac),
+        wide_bits(hw::kGenWideIntBits + frac),
+        in_w(src_w),
+        in_h(src_h),
+        outside(lut_format_bits(frac, frac).outside_raw) {}
+  bool touches(i64 raw, int size) const {
+    const i64 floor_pos = raw >> f;
+    return floor_pos >= -1 && floor_pos < size;
+  }
+  /// Writes the coordinates of position (rx, ry) (raw Wide values, saturated).
+  void pack(i64 rx, i64 ry, i64& x, i64& y) const {
+    if (!touches(rx, in_w) || !touches(ry, in_h)) {
+      x = y = outside;
+      return;
+    }
+    x = rx;  // a kept coordinate fits Q{I}.{F}: narrowing is exact
+    y = ry;
+  }
+};
+
+QuantizedLut empty_lut(int out_w, int out_h, const GenFormat& fmt) {
+  QuantizedLut lut;
+  lut.width = out_w;
+  lut.height = out_h;
+  lut.format = lut_format_bits(fmt.coord_frac_bits, fmt.weight_bits);
+  const std::size_t n = static_cast<std::size_t>(out_w) * static_cast<std::size_t>(out_h);
+  lut.x.resize(n);
+  lut.y.resize(n);
+  return lut;
+}
+
+/// RadialStages<Precision, RF> with runtime widths: registers checked, front end, back end.
+class RadialEval {
+ public:
+  RadialEval(CoordMode mode, const RadialParams& p, const GenFormat& fmt)
+      : w_(radial_widths(mode, fmt.coef_frac_bits)),
+        p_(p),
+        pack_(fmt.coord_frac_bits, p.in_width, p.in_height) {
+    check_sizes(p.out_width, p.out_height, p.in_width, p.in_height);
+    const int centre = w_.centre_int + w_.centre_frac;
+    check_signed(p.cu, centre, w_.centre_int, "cu");
+    check_signed(p.cv, centre, w_.centre_int, "cv");
+    check_unsigned(p.gx, w_.gain_bits, 1, "gx");
+    check_unsigned(p.gy, w_.gain_bits, 1, "gy");
+    check_field(p.shx, w_.shift_bits, "shx");
+    check_field(p.shy, w_.shift_bits, "shy");
+    check_unsigned(p.s_limit, w_.s_int + w_.s_frac, w_.s_int, "s_limit");
+    check_signed(p.q1, w_.tang_int + w_.tang_frac, w_.tang_int, "q1");
+    check_signed(p.q2, w_.tang_int + w_.tang_frac, w_.tang_int, "q2");
+    check_unsigned(p.fx, w_.scale_int + w_.scale_frac, w_.scale_int, "fx");
+    check_unsigned(p.fy, w_.scale_int + w_.scale_frac, w_.scale_int, "fy");
+    check_signed(p.ox, w_.offset_int + w_.offset_frac, w_.offset_int, "ox");
+    check_signed(p.oy, w_.offset_int + w_.offset_frac, w_.offset_int, "oy");
+    // Shifted = Product with kMaxShift spare fraction bits: X raw at frac 8 + 17 + kMaxShift.
+    shifted_frac_ = w_.centre_frac + (w_.gain_bits - 1) + w_.max_shift;
+    norm_bits_ = w_.norm_int + w_.norm_frac;
+    s_bits_ = w_.s_int + w_.s_frac;
+    basis_bits_ = w_.basis_int + w_.basis_frac;
+    disp_bits_ = w_.disp_int + w_.disp_frac;
+  }
+
+  const RadialWidths& widths() const { return w_; }
+
+  struct Front {
+    i64 x, y, s;  ///< Q2.23, Q2.23, UQ3.24 raw
+    bool inside;
+  };
+
+  Front front(int u, int v) const {
+    // du = u - cu exact at the centre fraction; px = du * gx exact; >> sh exact (spare bits).
+    const i64 du = (i64{u} << w_.centre_frac) - p_.cu;
+    const i64 dv = (i64{v} << w_.centre_frac) - p_.cv;
+    const i64 px = align(du * p_.gx, p_.shx, w_.max_shift);
+    const i64 py = align(dv * p_.gy, p_.shy, w_.max_shift);
+    Front f;
+    f.x = sat_signed(round_shift(px, shifted_frac_ - w_.norm_frac), norm_bits_);
+    f.y = sat_signed(round_shift(py, shifted_frac_ - w_.norm_frac), norm_bits_);
+    const i64 ss = f.x * f.x + f.y * f.y;  // frac 2 * norm_frac, exact
+    f.s = sat_unsigned(round_shift(ss, 2 * w_.norm_frac - w_.s_frac), s_bits_);
+    f.inside = f.s <= p_.s_limit;
+    return f;
+  }
+
+  /// Tangential terms, affine step and window test for radial scale P (raw, `p_frac` bits).
+  void back(const Front& f, i64 p, int p_frac, i64& x, i64& y) const {
+    if (!f.inside) {
+      x = y = pack_.outside;
+      return;
+    }
+    const int nf = w_.norm_frac;
+    const int xx_frac = 2 * nf;  // X * X, X * Y
+    i64 b1 = 0, bx = 0, by = 0;
+    if (w_.tangential) {
+      b1 = sat_signed(round_shift(2 * f.x * f.y, xx_frac - w_.basis_frac), basis_bits_);
+      const i64 s_at = align(f.s, w_.s_frac, xx_frac);
+      bx = sat_signed(round_shift(s_at + 2 * f.x * f.x, xx_frac - w_.basis_frac), basis_bits_);
+      by = sat_signed(round_shift(s_at + 2 * f.y * f.y, xx_frac - w_.basis_frac), basis_bits_);
+    }
+    // dx = X P + q1 b1 + q2 bx at full precision (the finer of the two fractions), one rounding.
+    const int xp_frac = nf + p_frac;
+    const int qb_frac = w_.tang_frac + w_.basis_frac;
+    const int sum_frac = xp_frac > qb_frac ? xp_frac : qb_frac;
+    const i64 sdx =
+        align(f.x * p, xp_frac, sum_frac) + align(p_.q1 * b1 + p_.q2 * bx, qb_frac, sum_frac);
+    const i64 sdy =
+        align(f.y * p, xp_frac, sum_frac) + align(p_.q1 * by + p_.q2 * b1, qb_frac, sum_frac);
+    const i64 dx = sat_signed(round_shift(sdx, sum_frac - w_.disp_frac), disp_bits_);
+    const i64 dy = sat_signed(round_shift(sdy, sum_frac - w_.disp_frac), disp_bits_);
+    // Wide = ox + Fx dx, rounded half up to F and saturated.
+    const int a_frac = w_.scale_frac + w_.disp_frac;
+    const i64 sx = align(p_.ox, w_.offset_frac, a_frac) + p_.fx * dx;
+    const i64 sy = align(p_.oy, w_.offset_frac, a_frac) + p_.fy * dy;
+    const i64 rx = sat_signed(round_shift(sx, a_frac - pack_.f), pack_.wide_bits);
+    const i64 ry = sat_signed(round_shift(sy, a_frac - pack_.f), pack_.wide_bits);
+    pack_.pack(rx, ry, x, y);
+  }
+
+ private:
+  RadialWidths w_;
+  const RadialParams& p_;
+  Packer pack_;
+  int shifted_frac_ = 0, norm_bits_ = 0, s_bits_ = 0, basis_bits_ = 0, disp_bits_ = 0;
+};
+
+/// Fills the LUT row band by band: eval(u, v, x, y) per output pixel, in raster order per band.
+template <class Eval>
+void fill_rows(QuantizedLut& lut, int threads, const Eval& eval) {
+  const int bands = thread_count(threads, lut.height);
+  for_bands(lut.height, bands, [&](int y_begin, int y_end, int) {
+    for (int v = y_begin; v < y_end; ++v) {
+      const std::size_t row = static_cast<std::size_t>(v) * static_cast<std::size_t>(lut.width);
+      for (int u = 0; u < lut.width; ++u)
+        eval(u, v, lut.x[row + static_cast<std::size_t>(u)],
+             lut.y[row + static_cast<std::size_t>(u)]);
+    }
+  });
+}
+
+void check_lut_format(const GenFormat& fmt) {
+  const int f = fmt.coord_frac_bits;
+  const int b = fmt.weight_bits;
+  // hw::LutFormat: B in [1, F], a LUT word 2 (kLutCoordIntBits + F) <= 64 bits.
+  const int max_f = 32 - hw::kLutCoordIntBits;
+  if (f < 1 || f > max_f || b < 1 || b > f)
+    throw Error("generator format F = " + std::to_string(f) + ", B = " + std::to_string(b) +
+                    ": the LUT word needs 1 <= B <= F <= " + std::to_string(max_f),
+                Error::kUsage);
+}
+
+void check_coef(CoordMode mode, int c, int lo, int hi, const char* what) {
+  if (c < lo || c > hi)
+    throw Error(coord_mode_name(mode) + " generator: " + std::to_string(c) + " " + what +
+                    " fraction bits, the format allows " + std::to_string(lo) + ".." +
+                    std::to_string(hi),
+                Error::kUsage);
+}
+
+}  // namespace
+
+void check_fast_generator_format(CoordMode mode, const GenFormat& fmt) {
+  if (mode == CoordMode::kLut) return;
+  check_lut_format(fmt);
+  const int c = fmt.coef_frac_bits;
+  switch (mode) {
+    case CoordMode::kLut:
+      return;
+    case CoordMode::kPoly: {
+      // hw::PolyFormat: a coefficient is one 32-bit register.
+      const RadialWidths w = radial_widths(mode, 0);
+      check_coef(mode, c, 0, 32 - w.coef_int, "coefficient");
+      return;
+    }
+    case CoordMode::kRadial: {
+      // hw::RadialTableFormat: a table entry is at most one 32-bit word.
+      const RadialWidths w = radial_widths(mode, 0);
+      check_coef(mode, c, 0, 32 - w.table_int, "table entry");
+      return;
+    }
+    case CoordMode::kMesh: {
+      // hw::MeshFormat: a node (two offsets) is one <= 64-bit word.
+      const MeshWidths w = mesh_widths(0);
+      check_coef(mode, c, 0, 32 - w.offset_int, "mesh offset");
+      return;
+    }
+  }
+}
+
+QuantizedLut fast_poly_generator(const RadialParams& p, const GenFormat& fmt,
+                                 const FastGenOptions& options) {
+  check_fast_generator_format(CoordMode::kPoly, fmt);
+  const RadialEval eval(CoordMode::kPoly, p, fmt);
+  const RadialWidths& w = eval.widths();
+  const int n = w.max_degree + 1;
+  if (p.coef.size() != static_cast<std::size_t>(n))
+    throw Error("poly generator: " + std::to_string(p.coef.size()) +
+                    " coefficients, the core has " + std::to_string(n),
+                Error::kInput);
+  static const char* const kNames[] = {"c0", "c1", "c2", "c3", "c4", "c5", "c6", "c7", "c8"};
+  const int coef_bits = w.coef_int + w.coef_frac;
+  for (int k = 0; k < n; ++k)
+    check_signed(p.coef[static_cast<std::size_t>(k)], coef_bits, w.coef_int, kNames[k]);
+  QuantizedLut lut = empty_lut(p.out_width, p.out_height, fmt);
+  const std::vector<i64>& c = p.coef;
+  fill_rows(lut, options.threads, [&](int u, int v, i64& x, i64& y) {
+    const RadialEval::Front f = eval.front(u, v);
+    // Horner: acc <- c_k + s acc, full precision at frac s_frac + C, rounded half up, saturated.
+    i64 acc = c[static_cast<std::size_t>(n - 1)];
+    for (int k = n - 2; k >= 0; --k)
+      acc = sat_signed(
+          round_shift(align(c[static_cast<std::size_t>(k)], 0, w.s_frac) + f.s * acc, w.s_frac),
+          coef_bits);
+    eval.back(f, acc, w.coef_frac, x, y);
+  });
+  return lut;
+}
+
+QuantizedLut fast_radial_generator(const RadialParams& p, const GenFormat& fmt,
+                                   const FastGenOptions& options) {
+  check_fast_generator_format(CoordMode::kRadial, fmt);
+  const RadialEval eval(CoordMode::kRadial, p, fmt);
+  const RadialWidths& w = eval.widths();
+  if (p.table.size() != static_cast<std::size_t>(w.entries))
+    throw Error("radial generator: " + std::to_string(p.table.size()) +
+                    " table entries, the core has " + std::to_string(w.entries),
+                Error::kInput);
+  const int entry_bits = w.table_int + w.table_frac;
+  for (const i64 t : p.table) check_signed(t, entry_bits, w.table_int, "table");
+  const int intervals = 1 << w.table_log2;
+  const int p_bits = w.table_int + w.p_frac;
+  const i64 t_mask = (i64{1} << w.interp_frac) - 1;
+  const int p_shift = w.table_frac + w.interp_frac - w.p_frac;
+  QuantizedLut lut = empty_lut(p.out_width, p.out_height, fmt);
+  fill_rows(lut, options.threads, [&](int u, int v, i64& x, i64& y) {
+    RadialEval::Front f = eval.front(u, v);
+    // s = (k + t) 2^-log2: k, t plain bit selects; P = T[k] + t (T[k+1] - T[k]), one rounding.
+    const i64 k = f.s >> w.interp_frac;
+    i64 pv = 0;
+    if (k >= intervals) {
+      f.inside = false;
+    } else {
+      const i64 t0 = p.table[static_cast<std::size_t>(k)];
+      const i64 t1 = p.table[static_cast<std::size_t>(k + 1)];
+      const i64 t = f.s & t_mask;
+      pv = sat_signed(round_shift(align(t0, 0, w.interp_frac) + t * (t1 - t0), p_shift), p_bits);
+    }
+    eval.back(f, pv, w.p_frac, x, y);
+  });
+  return lut;
+}
+
+QuantizedLut fast_mesh_generator(const MeshParams& p, const GenFormat& fmt, bool* config_ok,
+                                 const FastGenOptions& options) {
+  check_fast_generator_format(CoordMode::kMesh, fmt);
+  const MeshWidths w = mesh_widths(fmt.coef_frac_bits);
+  const std::vector<std::uint64_t> words = mesh_node_words(p, w);  // checks count and fit
+  const int m = p.log2_spacing;
+  const bool good = m >= w.min_log2 && m <= w.max_log2;
+  if (good && (p.cols != mesh_cols(p.out_width, m) || p.rows != mesh_rows(p.out_height, m)))
+    throw Error("mesh " + std::to_string(p.cols) + " x " + std::to_string(p.rows) +
+                    " nodes does not match a " + std::to_string(p.out_width) + "x" +
+                    std::to_string(p.out_height) + " frame at spacing 2^" + std::to_string(m),
+                Error::kInput);
+  check_field(m, 3, "log2_spacing");
+  check_sizes(p.out_width, p.out_height, p.in_width, p.in_height);
+  if (good && p.cols > w.max_cols)
+    throw Error("mesh generator: " + std::to_string(p.cols) + " nodes per row exceed the node " +
+                    "buffer's " + std::to_string(w.max_cols) + " (hw::MeshFormat::kMaxCols)",
+                Error::kInput);
+  if (config_ok != nullptr) *config_ok = good;
+  const Packer pack(fmt.coord_frac_bits, p.in_width, p.in_height);
+  QuantizedLut lut = empty_lut(p.out_width, p.out_height, fmt);
+  if (!good) {
+    std::fill(lut.x.begin(), lut.x.end(), pack.outside);
+    std::fill(lut.y.begin(), lut.y.end(), pack.outside);
+    return lut;
+  }
+  const int wf = w.weight_frac;
+  const int cell_mask = (1 << m) - 1;
+  const int wshift = wf - m;
+  const int off_frac = w.offset_frac + 2 * wf;  // OffVal fraction
+  const int round = off_frac - fmt.coord_frac_bits;
+  const std::size_t cols = static_cast<std::size_t>(p.cols);
+  // Node offsets as the Offset registers read them back from the words.
+  std::vector<i64> dx(words.size()), dy(words.size());
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    dx[i] = sign_extend(words[i], w.offset_bits);
+    dy[i] = sign_extend(words[i] >> w.offset_bits, w.offset_bits);
+  }
+  // top = N00 + a (N01 - N00), bot likewise, off = top + b (bot - top): exact integers.
+  auto interpolate = [&](const std::vector<i64>& n, std::size_t i00, i64 a, i64 b) {
+    const i64 n00 = n[i00], n01 = n[i00 + 1], n10 = n[i00 + cols], n11 = n[i00 + cols + 1];
+    const i64 top = align(n00, 0, wf) + a * (n01 - n00);
+    const i64 bot = align(n10, 0, wf) + a * (n11 - n10);
+    return align(top, 0, wf) + b * (bot - top);
+  };
+  fill_rows(lut, options.threads, [&](int u, int v, i64& x, i64& y) {
+    const std::size_t i00 =
+        static_cast<std::size_t>(v >> m) * cols + static_cast<std::size_t>(u >> m);
+    const i64 a = i64{u & cell_mask} << wshift;
+    const i64 b = i64{v & cell_mask} << wshift;
+    const i64 ox = interpolate(dx, i00, a, b);
+    const i64 oy = interpolate(dy, i00, a, b);
+    const i64 rx = sat_signed(round_shift(align(u, 0, off_frac) + ox, round), pack.wide_bits);
+    const i64 ry = sat_signed(round_shift(align(v, 0, off_frac) + oy, round), pack.wide_bits);
+    pack.pack(rx, ry, x, y);
+  });
+  return lut;
+}
+
+}  // namespace ldc
