@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "cli/commands.h"
 #include "host/analysis/reference.h"
@@ -26,6 +28,7 @@
 #include "host/util/error.h"
 #include "host/util/file_util.h"
 #include "host/util/image_io.h"
+#include "host/util/parallel.h"
 
 namespace ldc {
 namespace cli {
@@ -37,6 +40,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct ModesArgs {
   std::string image_1080p, lens_real, image_real, out_json, out_md;
+  int threads = 0;
 };
 
 struct ModeSpec {
@@ -113,7 +117,13 @@ std::vector<ModeSpec> standard_modes(double poly_target, double mesh_target, boo
   return m;
 }
 
-json run_mode(const Case& c, const ModeSpec& s, std::ostream& md) {
+/// One table row: its JSON and its Markdown line.
+struct ModeRow {
+  json row;
+  std::string line;
+};
+
+ModeRow run_mode(const Case& c, const ModeSpec& s) {
   GenerateRequest req;
   req.lens_model = c.lens;
   req.geometry = c.geometry;
@@ -160,23 +170,22 @@ json run_mode(const Case& c, const ModeSpec& s, std::ostream& md) {
       px.max_abs, px.mean_abs, 100.0 * px.frac_not_correctly_rounded,
       static_cast<long long>(cost.map_bits), 1 / ratio, core.plan.line_rows, cost.bram18, lb_bram,
       dsp, verdict.c_str());
-  md << line;
-  std::cout << line << std::flush;
-  return json{{"mode", s.label},
-              {"parameters", s.params},
-              {"coord_max_px", ce.stats.max},
-              {"coord_mean_px", ce.stats.mean},
-              {"outside_mismatch", ce.outside_mismatch},
-              {"pixel_error_vs_f64", to_json(px)},
-              {"map_bits", cost.map_bits},
-              {"full_lut_bits", full},
-              {"line_rows", core.plan.line_rows},
-              {"latency_rows", core.plan.latency_rows},
-              {"generator_bram18", cost.bram18},
-              {"line_buffer_bram18_mono8", lb_bram},
-              {"dsp48_generator_plus_datapath", dsp},
-              {"target_px", std::isfinite(s.target) ? json(s.target) : json(nullptr)},
-              {"verdict", verdict}};
+  return ModeRow{json{{"mode", s.label},
+                      {"parameters", s.params},
+                      {"coord_max_px", ce.stats.max},
+                      {"coord_mean_px", ce.stats.mean},
+                      {"outside_mismatch", ce.outside_mismatch},
+                      {"pixel_error_vs_f64", to_json(px)},
+                      {"map_bits", cost.map_bits},
+                      {"full_lut_bits", full},
+                      {"line_rows", core.plan.line_rows},
+                      {"latency_rows", core.plan.latency_rows},
+                      {"generator_bram18", cost.bram18},
+                      {"line_buffer_bram18_mono8", lb_bram},
+                      {"dsp48_generator_plus_datapath", dsp},
+                      {"target_px", std::isfinite(s.target) ? json(s.target) : json(nullptr)},
+                      {"verdict", verdict}},
+                 line};
 }
 
 /// Full field of view (degrees) of a Kannala-Brandt lens out to distorted radius r_d (normalized):
@@ -255,8 +264,19 @@ void run(const ModesArgs& a) {
     c.modes = standard_modes(1.0 / 8, 1.0 / 8, true, 1);
     cases.push_back(c);
   }
+  // Every (case, mode) configuration is independent: they run on --threads workers, and the
+  // tables are printed in their fixed order afterwards.
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    for (std::size_t k = 0; k < cases[i].modes.size(); ++k) jobs.emplace_back(i, k);
+  std::vector<ModeRow> results(jobs.size());
+  for_each_job(jobs.size(), a.threads, [&](std::size_t j) {
+    const Case& c = cases[jobs[j].first];
+    results[j] = run_mode(c, c.modes[jobs[j].second]);
+  });
   std::ostringstream md;
   json out = json::array();
+  std::size_t next = 0;
   for (const Case& c : cases) {
     md << "\n**" << c.name << "**\n\n"
        << "| mode | parameters | coord max px | coord mean px | pixel max | pixel mean | % not "
@@ -264,7 +284,11 @@ void run(const ModesArgs& a) {
        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::cout << "\n" << c.name << "\n";
     json rows = json::array();
-    for (const ModeSpec& s : c.modes) rows.push_back(run_mode(c, s, md));
+    for (std::size_t k = 0; k < c.modes.size(); ++k, ++next) {
+      md << results[next].line;
+      std::cout << results[next].line;
+      rows.push_back(results[next].row);
+    }
     out.push_back(json{{"case", c.name}, {"rows", rows}});
   }
   const std::string mults = multiplier_table();
@@ -300,6 +324,9 @@ void add_modes_report_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", a->out_json, "Write the table as JSON")->check(output_file());
   cmd->add_option("--markdown", a->out_md, "Write the tables as Markdown")->check(output_file());
+  cmd->add_option("--threads", a->threads, "Configurations run in parallel (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->callback([a]() { run(*a); });
 }
 

@@ -22,6 +22,7 @@ struct SweepArgs {
   int poly_degree = hw::PolyFormatDefault::kMaxDegree;
   bool no_tangential = false, mesh_sampled = false;
   std::uint32_t border = 0, seed = 1;
+  int threads = 0;
 };
 
 /// "A..B" or "A" -> [A, B].
@@ -82,6 +83,7 @@ void run(const SweepArgs& a) {
   if (a.max_coord_error >= 0) rq.max_coord_error = a.max_coord_error;
   if (a.max_pixel_error >= 0) rq.max_pixel_error = a.max_pixel_error;
   rq.image_seed = a.seed;
+  rq.threads = a.threads;
   rq.progress = [&a](std::size_t done, std::size_t total, const SweepPoint& p) {
     if (!p.ran) {
       std::fprintf(stderr, "[%zu/%zu] %s F=%d B=%d coef=%d: failed: %s\n", done, total,
@@ -138,6 +140,9 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--poly-degree", a->poly_degree, "poly: degree")->capture_default_str();
   cmd->add_flag("--no-tangential", a->no_tangential, "poly/radial: no tangential terms");
   cmd->add_option("--border", a->border, "Border value")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Formats swept in parallel (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--seed", a->seed, "Seed of the synthetic mono8 test frame")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Output directory")->required()->check(output_dir());

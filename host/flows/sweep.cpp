@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <mutex>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "host/fit/fit_poly.h"
 #include "host/fit/fit_radial.h"
 #include "host/flows/vectors.h"
+#include "host/hw/fast_generators.h"
 #include "host/hw/line_plan.h"
 #include "host/sim/fast_engine.h"
 #include "host/sim/precision_core.h"
@@ -22,6 +24,7 @@
 #include "host/util/error.h"
 #include "host/util/file_util.h"
 #include "host/util/image_io.h"
+#include "host/util/parallel.h"
 
 namespace ldc {
 using nlohmann::json;
@@ -96,7 +99,7 @@ SweepResult run_sweep(const SweepRequest& rq) {
       for (int c = cr.lo; c <= cr.hi; ++c) {
         SweepPoint p;
         p.format = GenFormat{f, b, c};
-        check_generator_compiled(mode, p.format);
+        check_fast_generator_format(mode, p.format);
         res.points.push_back(p);
       }
     }
@@ -146,7 +149,12 @@ SweepResult run_sweep(const SweepRequest& rq) {
   }
 
   const double inf = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < res.points.size(); ++k) {
+  // Points are independent (the fit, the map and the reference are read only): they run on
+  // rq.threads workers; progress reports them in grid order as soon as each prefix is done.
+  std::mutex progress_mutex;
+  std::vector<bool> finished(res.points.size(), false);
+  std::size_t reported = 0;
+  for_each_job(res.points.size(), rq.threads, [&](std::size_t k) {
     SweepPoint& p = res.points[k];
     const GenFormat& f = p.format;
     try {
@@ -190,8 +198,11 @@ SweepResult run_sweep(const SweepRequest& rq) {
     } catch (const Error& e) {
       p.failure = e.what();
     }
-    if (rq.progress) rq.progress(k + 1, res.points.size(), p);
-  }
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    finished[k] = true;
+    for (; reported < finished.size() && finished[reported]; ++reported)
+      if (rq.progress) rq.progress(reported + 1, res.points.size(), res.points[reported]);
+  });
 
   for (std::size_t k = 0; k < res.points.size(); ++k)
     if (res.points[k].meets &&

@@ -38,7 +38,9 @@ struct SweepRequest {
   std::optional<BitRange> coef_bits;    ///< the mode's coefficient fraction (default: the mode's)
   std::optional<double> max_coord_error, max_pixel_error;
   std::uint32_t image_seed = 1;  ///< vector_test_image seed of the mono8 test frame
-  /// Called after every point (done of total).
+  int threads = 0;               ///< points run in parallel; 0 = std::thread::hardware_concurrency
+  /// Called once per point in grid order (done of total), from the worker that completed the
+  /// prefix; calls never overlap.
   std::function<void(std::size_t done, std::size_t total, const SweepPoint& point)> progress;
 };
 
@@ -54,9 +56,12 @@ struct SweepResult {
 };
 
 /// Runs the sweep. The grid is the product of the given ranges (B > F skipped); every point must
-/// be in the compiled dispatch tables (generator_compiled, precision_core_compiled), else
-/// ldc::Error(kUsage) naming the first missing point and the compiled set. The fit (poly, radial,
-/// mesh) runs once; each point quantizes it to its format and runs the bit-accurate generator.
+/// be a format the hardware templates accept (check_fast_generator_format), else
+/// ldc::Error(kUsage) naming it. Formats are runtime values: the generators
+/// (host/hw/fast_generators.h) and the pixel datapath (FastEngine) are the bit-exact fast ones,
+/// so no format needs a compiled instantiation. The fit (poly, radial, mesh) runs once; each point
+/// quantizes it to its format and runs the generator and the datapath. The result does not
+/// depend on `threads`.
 /// "Cheapest" = fewest map bits, then DSP48s, then block RAMs, then F + B.
 SweepResult run_sweep(const SweepRequest& request);
 

@@ -266,6 +266,9 @@ EOF2
     expect_error 5 "use --model fast" -- "$ldc" correct --model hls --config "$work/core/core.json" \
       --in "$dots" --out "$work/x.png"
     [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    expect_error 5 "use --model fast" -- "$ldc" correct --model rtl --config "$work/core/core.json" \
+      --in "$dots" --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused rtl correct wrote its output"
     expect_error 5 "line width 2560 exceeds the core's capacity of 2048" -- "$ldc" generate \
       --lens "$work/lens.json" --max-width 2048 --out "$work/refused"
     [ ! -e "$work/refused/core.json" ] || fail "a refused generate wrote core.json"
@@ -407,6 +410,30 @@ EOF3
     [ "$(grep -c "no format in the swept range meets" <<<"$out")" -eq 1 ] \
       || fail "sweep: the exit-6 verdict is not printed exactly once: $out"
     echo "ok: bad values"
+    ;;
+  sweep_formats)
+    # Two-dimensional sweeps of every generator mode: the formats are runtime values of the fast
+    # generators and the fast engine (mesh F = 8..12 x offset fraction 3..8 was "not compiled").
+    lens="$src/vectors/demo/left_intrinsics.yml"
+    "$ldc" sweep --lens "$lens" --mode mesh --coord-frac 8..12 --coef-bits 3..8 --threads 2 \
+      --out-size 160x120 --out "$work/mesh" >"$work/mesh.txt" 2>&1 \
+      || fail "mesh 2-D sweep: $(cat "$work/mesh.txt")"
+    [ "$(tail -n +2 "$work/mesh/sweep.csv" | grep -c ',""$')" -eq 30 ] \
+      || fail "mesh sweep: expected 30 formats that ran: $(cat "$work/mesh/sweep.csv")"
+    for mode in poly radial; do
+      "$ldc" sweep --lens "$lens" --mode "$mode" --coord-frac 9..10 --coef-bits 12..13 \
+        --out-size 160x120 --out "$work/$mode" >"$work/$mode.txt" 2>&1 \
+        || fail "$mode 2-D sweep: $(cat "$work/$mode.txt")"
+      [ "$(tail -n +2 "$work/$mode/sweep.csv" | grep -c ',""$')" -eq 4 ] \
+        || fail "$mode sweep: expected 4 formats that ran: $(cat "$work/$mode/sweep.csv")"
+    done
+    # One thread and two give the same CSV.
+    "$ldc" sweep --lens "$lens" --mode mesh --coord-frac 8..12 --coef-bits 3..8 --threads 1 \
+      --out-size 160x120 --out "$work/mesh1" >/dev/null 2>&1 || fail "mesh sweep, one thread"
+    cmp "$work/mesh/sweep.csv" "$work/mesh1/sweep.csv" || fail "threads change the sweep"
+    expect_error 2 "0..28" -- "$ldc" sweep --lens "$lens" --mode poly --coef-bits 29 \
+      --out "$work/refused"
+    echo "ok: sweep formats"
     ;;
   *) fail "unknown case $case_name" ;;
 esac

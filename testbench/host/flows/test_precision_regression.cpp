@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include "host/flows/generate.h"
 #include "host/flows/sweep.h"
@@ -17,6 +18,7 @@
 #include "host/sim/precision_core.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
+#include "host/util/parallel.h"
 
 namespace ldc {
 namespace {
@@ -64,8 +66,17 @@ std::string excess(const std::string& what, double got, double bound, const std:
 }
 
 TEST(PrecisionRegression, DefaultFormatsStayWithinRecordedBounds) {
-  for (const Recorded& r : kRecorded) {
-    const SweepResult res = run_sweep(request(r.mode));
+  // The four modes are independent configurations: they run in parallel (one thread each).
+  constexpr std::size_t kModes = sizeof kRecorded / sizeof kRecorded[0];
+  std::vector<SweepResult> results(kModes);
+  for_each_job(kModes, 0, [&](std::size_t k) {
+    SweepRequest rq = request(kRecorded[k].mode);
+    rq.threads = 1;
+    results[k] = run_sweep(rq);
+  });
+  for (std::size_t k = 0; k < kModes; ++k) {
+    const Recorded& r = kRecorded[k];
+    const SweepResult& res = results[k];
     ASSERT_EQ(res.points.size(), 1u);
     const SweepPoint& p = res.points[0];
     ASSERT_TRUE(p.ran) << p.failure;
@@ -149,20 +160,51 @@ TEST(PrecisionRegression, SweptDatapathIsThePresetCore) {
             0);
 }
 
-TEST(PrecisionRegression, UncompiledGeneratorsAreRefusedPixelFormatsAreNot) {
-  SweepRequest rq = request(CoordMode::kPoly);
+TEST(PrecisionRegression, EveryGeneratorFormatIsSweptInTwoDimensions) {
+  // F = 8..12 x mesh offset fraction 3..8: 30 formats, of which only F = 11 and the default
+  // fraction 6 are in the HLS dispatch tables; all run (fast generators and fast engine). Two
+  // threads and one give the same points (oracle: the single-threaded run).
+  SweepRequest rq = request(CoordMode::kMesh);
+  rq.coord_frac = BitRange{8, 12};
+  rq.coef_bits = BitRange{3, 8};
+  rq.threads = 2;
+  std::vector<std::size_t> order;
+  rq.progress = [&order](std::size_t done, std::size_t, const SweepPoint&) {
+    order.push_back(done);
+  };
+  const SweepResult two = run_sweep(rq);
+  ASSERT_EQ(two.points.size(), 30u);
+  EXPECT_EQ(two.swept, "formats");
+  int uncompiled = 0;
+  for (std::size_t k = 0; k < two.points.size(); ++k) {
+    const SweepPoint& p = two.points[k];
+    EXPECT_TRUE(p.ran) << k << ": " << p.failure;
+    EXPECT_GT(p.pixel.samples, 0u) << k;
+    EXPECT_EQ(order[k], k + 1) << "progress out of grid order";
+    uncompiled += generator_compiled(CoordMode::kMesh, p.format) ? 0 : 1;
+  }
+  EXPECT_EQ(uncompiled, 20);
+  rq.threads = 1;
+  rq.progress = nullptr;
+  const SweepResult one = run_sweep(rq);
+  EXPECT_EQ(sweep_csv(one), sweep_csv(two));
+  // Poly: F = 9 with 12 coefficient bits (not compiled) runs too; a coefficient wider than its
+  // 32-bit register is refused, naming the allowed range.
+  rq = request(CoordMode::kPoly);
   rq.coord_frac = BitRange{9, 9};
-  rq.coef_bits = BitRange{12, 12};  // coefficient sweeps are compiled at F = 11 only
+  rq.coef_bits = BitRange{12, 12};
+  const SweepResult poly = run_sweep(rq);
+  ASSERT_EQ(poly.points.size(), 1u);
+  EXPECT_TRUE(poly.points[0].ran) << poly.points[0].failure;
+  rq.coef_bits = BitRange{29, 29};
   try {
     run_sweep(rq);
     ADD_FAILURE() << "expected ldc::Error";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), Error::kUsage);
-    EXPECT_NE(std::string(e.what()).find("the dispatch table holds"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("0..28"), std::string::npos) << e.what();
   }
-  // The pixel datapath runs on the fast engine, whose (F, B) are runtime values: F = 9, B = 6
-  // (no compiled LutCore instantiation) is swept, not refused.
+  // The pixel datapath's (F, B) are runtime values too: F = 9, B = 6 is swept.
   rq = request(CoordMode::kLut);
   rq.coord_frac = BitRange{9, 9};
   rq.weight_bits = BitRange{6, 6};
