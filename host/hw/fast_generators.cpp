@@ -93,15 +93,14 @@ struct Packer {
   }
 };
 
-QuantizedLut empty_lut(int out_w, int out_h, const GenFormat& fmt) {
-  QuantizedLut lut;
+/// Sizes `lut` for the frame; storage of the right size is reused as is (no allocation, no fill).
+void size_lut(QuantizedLut& lut, int out_w, int out_h, const GenFormat& fmt) {
   lut.width = out_w;
   lut.height = out_h;
   lut.format = lut_format_bits(fmt.coord_frac_bits, fmt.weight_bits);
   const std::size_t n = static_cast<std::size_t>(out_w) * static_cast<std::size_t>(out_h);
   lut.x.resize(n);
   lut.y.resize(n);
-  return lut;
 }
 
 /// RadialStages<Precision, RF> with runtime widths: registers checked, front end, back end.
@@ -141,19 +140,28 @@ class RadialEval {
     bool inside;
   };
 
-  Front front(int u, int v) const {
-    // du = u - cu exact at the centre fraction; px = du * gx exact; >> sh exact (spare bits).
-    const i64 du = (i64{u} << w_.centre_frac) - p_.cu;
-    const i64 dv = (i64{v} << w_.centre_frac) - p_.cv;
-    const i64 px = align(du * p_.gx, p_.shx, w_.max_shift);
-    const i64 py = align(dv * p_.gy, p_.shy, w_.max_shift);
+  /// X of column u (Q2.23 raw): du = u - cu exact at the centre fraction, du * gx exact, >> sh
+  /// exact (spare bits), then rounded half up and saturated. X depends on u only, Y on v only.
+  i64 norm_x(int u) const { return norm(u, p_.cu, p_.gx, p_.shx); }
+  i64 norm_y(int v) const { return norm(v, p_.cv, p_.gy, p_.shy); }
+
+  /// The front-end registers of the pixel whose X, Y are x, y.
+  Front front(i64 x, i64 y) const {
     Front f;
-    f.x = sat_signed(round_shift(px, shifted_frac_ - w_.norm_frac), norm_bits_);
-    f.y = sat_signed(round_shift(py, shifted_frac_ - w_.norm_frac), norm_bits_);
-    const i64 ss = f.x * f.x + f.y * f.y;  // frac 2 * norm_frac, exact
+    f.x = x;
+    f.y = y;
+    const i64 ss = x * x + y * y;  // frac 2 * norm_frac, exact
     f.s = sat_unsigned(round_shift(ss, 2 * w_.norm_frac - w_.s_frac), s_bits_);
     f.inside = f.s <= p_.s_limit;
     return f;
+  }
+
+  /// X of every column and Y of every row of the frame.
+  void norm_tables(std::vector<i64>& xs, std::vector<i64>& ys) const {
+    xs.resize(static_cast<std::size_t>(p_.out_width));
+    ys.resize(static_cast<std::size_t>(p_.out_height));
+    for (int u = 0; u < p_.out_width; ++u) xs[static_cast<std::size_t>(u)] = norm_x(u);
+    for (int v = 0; v < p_.out_height; ++v) ys[static_cast<std::size_t>(v)] = norm_y(v);
   }
 
   /// Tangential terms, affine step and window test for radial scale P (raw, `p_frac` bits).
@@ -192,6 +200,12 @@ class RadialEval {
 
  private:
   RadialWidths w_;
+  i64 norm(int pixel, i64 centre, i64 gain, int shift) const {
+    const i64 d = (i64{pixel} << w_.centre_frac) - centre;
+    const i64 shifted = align(d * gain, shift, w_.max_shift);
+    return sat_signed(round_shift(shifted, shifted_frac_ - w_.norm_frac), norm_bits_);
+  }
+
   const RadialParams& p_;
   Packer pack_;
   int shifted_frac_ = 0, norm_bits_ = 0, s_bits_ = 0, basis_bits_ = 0, disp_bits_ = 0;
@@ -260,8 +274,8 @@ void check_fast_generator_format(CoordMode mode, const GenFormat& fmt) {
   }
 }
 
-QuantizedLut fast_poly_generator(const RadialParams& p, const GenFormat& fmt,
-                                 const FastGenOptions& options) {
+void fast_poly_generator(const RadialParams& p, const GenFormat& fmt, QuantizedLut& lut,
+                         const FastGenOptions& options) {
   check_fast_generator_format(CoordMode::kPoly, fmt);
   const RadialEval eval(CoordMode::kPoly, p, fmt);
   const RadialWidths& w = eval.widths();
@@ -274,10 +288,13 @@ QuantizedLut fast_poly_generator(const RadialParams& p, const GenFormat& fmt,
   const int coef_bits = w.coef_int + w.coef_frac;
   for (int k = 0; k < n; ++k)
     check_signed(p.coef[static_cast<std::size_t>(k)], coef_bits, w.coef_int, kNames[k]);
-  QuantizedLut lut = empty_lut(p.out_width, p.out_height, fmt);
+  size_lut(lut, p.out_width, p.out_height, fmt);
   const std::vector<i64>& c = p.coef;
+  std::vector<i64> xs, ys;
+  eval.norm_tables(xs, ys);
   fill_rows(lut, options.threads, [&](int u, int v, i64& x, i64& y) {
-    const RadialEval::Front f = eval.front(u, v);
+    const RadialEval::Front f =
+        eval.front(xs[static_cast<std::size_t>(u)], ys[static_cast<std::size_t>(v)]);
     // Horner: acc <- c_k + s acc, full precision at frac s_frac + C, rounded half up, saturated.
     i64 acc = c[static_cast<std::size_t>(n - 1)];
     for (int k = n - 2; k >= 0; --k)
@@ -286,11 +303,10 @@ QuantizedLut fast_poly_generator(const RadialParams& p, const GenFormat& fmt,
           coef_bits);
     eval.back(f, acc, w.coef_frac, x, y);
   });
-  return lut;
 }
 
-QuantizedLut fast_radial_generator(const RadialParams& p, const GenFormat& fmt,
-                                   const FastGenOptions& options) {
+void fast_radial_generator(const RadialParams& p, const GenFormat& fmt, QuantizedLut& lut,
+                           const FastGenOptions& options) {
   check_fast_generator_format(CoordMode::kRadial, fmt);
   const RadialEval eval(CoordMode::kRadial, p, fmt);
   const RadialWidths& w = eval.widths();
@@ -304,9 +320,12 @@ QuantizedLut fast_radial_generator(const RadialParams& p, const GenFormat& fmt,
   const int p_bits = w.table_int + w.p_frac;
   const i64 t_mask = (i64{1} << w.interp_frac) - 1;
   const int p_shift = w.table_frac + w.interp_frac - w.p_frac;
-  QuantizedLut lut = empty_lut(p.out_width, p.out_height, fmt);
+  size_lut(lut, p.out_width, p.out_height, fmt);
+  std::vector<i64> xs, ys;
+  eval.norm_tables(xs, ys);
   fill_rows(lut, options.threads, [&](int u, int v, i64& x, i64& y) {
-    RadialEval::Front f = eval.front(u, v);
+    RadialEval::Front f =
+        eval.front(xs[static_cast<std::size_t>(u)], ys[static_cast<std::size_t>(v)]);
     // s = (k + t) 2^-log2: k, t plain bit selects; P = T[k] + t (T[k+1] - T[k]), one rounding.
     const i64 k = f.s >> w.interp_frac;
     i64 pv = 0;
@@ -320,11 +339,10 @@ QuantizedLut fast_radial_generator(const RadialParams& p, const GenFormat& fmt,
     }
     eval.back(f, pv, w.p_frac, x, y);
   });
-  return lut;
 }
 
-QuantizedLut fast_mesh_generator(const MeshParams& p, const GenFormat& fmt, bool* config_ok,
-                                 const FastGenOptions& options) {
+void fast_mesh_generator(const MeshParams& p, const GenFormat& fmt, QuantizedLut& lut,
+                         bool* config_ok, const FastGenOptions& options) {
   check_fast_generator_format(CoordMode::kMesh, fmt);
   const MeshWidths w = mesh_widths(fmt.coef_frac_bits);
   const std::vector<std::uint64_t> words = mesh_node_words(p, w);  // checks count and fit
@@ -343,11 +361,11 @@ QuantizedLut fast_mesh_generator(const MeshParams& p, const GenFormat& fmt, bool
                 Error::kInput);
   if (config_ok != nullptr) *config_ok = good;
   const Packer pack(fmt.coord_frac_bits, p.in_width, p.in_height);
-  QuantizedLut lut = empty_lut(p.out_width, p.out_height, fmt);
+  size_lut(lut, p.out_width, p.out_height, fmt);
   if (!good) {
     std::fill(lut.x.begin(), lut.x.end(), pack.outside);
     std::fill(lut.y.begin(), lut.y.end(), pack.outside);
-    return lut;
+    return;
   }
   const int wf = w.weight_frac;
   const int cell_mask = (1 << m) - 1;
@@ -379,6 +397,24 @@ QuantizedLut fast_mesh_generator(const MeshParams& p, const GenFormat& fmt, bool
     const i64 ry = sat_signed(round_shift(align(v, 0, off_frac) + oy, round), pack.wide_bits);
     pack.pack(rx, ry, x, y);
   });
+}
+
+QuantizedLut fast_poly_generator(const RadialParams& p, const GenFormat& fmt,
+                                 const FastGenOptions& options) {
+  QuantizedLut lut;
+  fast_poly_generator(p, fmt, lut, options);
+  return lut;
+}
+QuantizedLut fast_radial_generator(const RadialParams& p, const GenFormat& fmt,
+                                   const FastGenOptions& options) {
+  QuantizedLut lut;
+  fast_radial_generator(p, fmt, lut, options);
+  return lut;
+}
+QuantizedLut fast_mesh_generator(const MeshParams& p, const GenFormat& fmt, bool* config_ok,
+                                 const FastGenOptions& options) {
+  QuantizedLut lut;
+  fast_mesh_generator(p, fmt, lut, config_ok, options);
   return lut;
 }
 

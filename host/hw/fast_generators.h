@@ -35,6 +35,15 @@ QuantizedLut fast_radial_generator(const RadialParams& params, const GenFormat& 
 QuantizedLut fast_mesh_generator(const MeshParams& params, const GenFormat& fmt,
                                  bool* config_ok = nullptr, const FastGenOptions& options = {});
 
+/// As above, into `out`, whose storage is reused when it already holds out_width x out_height
+/// words (a sweep or a benchmark re-evaluating a generator allocates once).
+void fast_poly_generator(const RadialParams& params, const GenFormat& fmt, QuantizedLut& out,
+                         const FastGenOptions& options = {});
+void fast_radial_generator(const RadialParams& params, const GenFormat& fmt, QuantizedLut& out,
+                           const FastGenOptions& options = {});
+void fast_mesh_generator(const MeshParams& params, const GenFormat& fmt, QuantizedLut& out,
+                         bool* config_ok = nullptr, const FastGenOptions& options = {});
+
 /// The format checks the fast generators apply (what the HLS templates' static_asserts allow):
 /// ldc::Error(kUsage) naming the offending width.
 void check_fast_generator_format(CoordMode mode, const GenFormat& fmt);

@@ -4,12 +4,15 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "host/flows/generate.h"
 #include "host/flows/vectors.h"
+#include "host/hw/coord_modes.h"
+#include "host/hw/fast_generators.h"
 #include "host/hw/line_plan.h"
 #include "host/hw/lut.h"
 #include "host/lens/backward_map.h"
@@ -167,6 +170,42 @@ void BM_Fast_Prepare_Mono8_Lut(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 1920 * 1080);
 }
 
+/// The once-per-core generator evaluation (1920x1080 LUT words) of a generator core, one thread:
+/// the fast generator (runtime formats, into reused storage) and, for poly, the HLS generator in
+/// C simulation.
+template <class Gen>
+void generate(benchmark::State& state, ldc::CoordMode mode, Gen gen) {
+  static std::map<ldc::CoordMode, ldc::GeneratedCore> cores;
+  if (!cores.count(mode)) cores.emplace(mode, generator_core(mode));
+  const ldc::GeneratedCore& core = cores.at(mode);
+  ldc::QuantizedLut lut;
+  for (auto _ : state) {
+    gen(core, lut);
+    benchmark::DoNotOptimize(lut.x.data());
+  }
+  state.SetItemsProcessed(state.iterations() * 1920 * 1080);
+}
+void BM_Fast_Generate_Poly(benchmark::State& s) {
+  generate(s, ldc::CoordMode::kPoly, [](const ldc::GeneratedCore& c, ldc::QuantizedLut& lut) {
+    ldc::fast_poly_generator(c.radial, c.gen_format, lut);
+  });
+}
+void BM_Fast_Generate_Radial(benchmark::State& s) {
+  generate(s, ldc::CoordMode::kRadial, [](const ldc::GeneratedCore& c, ldc::QuantizedLut& lut) {
+    ldc::fast_radial_generator(c.radial, c.gen_format, lut);
+  });
+}
+void BM_Fast_Generate_Mesh(benchmark::State& s) {
+  generate(s, ldc::CoordMode::kMesh, [](const ldc::GeneratedCore& c, ldc::QuantizedLut& lut) {
+    ldc::fast_mesh_generator(c.mesh, c.gen_format, lut);
+  });
+}
+void BM_HlsGenerator_Poly(benchmark::State& s) {
+  generate(s, ldc::CoordMode::kPoly, [](const ldc::GeneratedCore& c, ldc::QuantizedLut& lut) {
+    lut = ldc::run_poly_generator(c.radial, c.gen_format);
+  });
+}
+
 BENCHMARK(BM_HlsModel_DefaultPreset)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_HlsModel_OpenCvPreset)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_CvRemap_FixedMaps)->Unit(benchmark::kMillisecond)->MinTime(2.0);
@@ -197,6 +236,10 @@ BENCHMARK(BM_Fast_Mono8_Mesh)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(2.0);
 BENCHMARK(BM_Fast_Prepare_Mono8_Lut)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Fast_Generate_Poly)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Fast_Generate_Radial)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_Fast_Generate_Mesh)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_HlsGenerator_Poly)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 
