@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <limits>
-#include <thread>
 
 #include "host/util/error.h"
+#include "host/util/parallel.h"
 
 namespace ldc {
 
@@ -20,26 +20,6 @@ std::uint64_t saturate(std::uint64_t v) {
   return std::min(v, kCounterMax);
 }
 
-int thread_count(int requested, int rows) {
-  int n = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
-  return std::max(1, std::min(n, rows));
-}
-
-/// Runs fn(y_begin, y_end, band) on `bands` contiguous row bands, band 0 on the calling thread.
-template <class Fn>
-void for_bands(int rows, int bands, Fn fn) {
-  if (bands <= 1) {
-    fn(0, rows, 0);
-    return;
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(static_cast<std::size_t>(bands - 1));
-  auto edge = [&](int k) { return static_cast<int>(static_cast<long long>(rows) * k / bands); };
-  for (int k = 1; k < bands; ++k) pool.emplace_back(fn, edge(k), edge(k + 1), k);
-  fn(0, edge(1), 0);
-  for (auto& t : pool) t.join();
-}
-
 /// The raw LUT coordinate as the core's Q{I}.{F} register holds it: the low coord_bits bits,
 /// two's complement (hls_model.cpp masks the same bits into the stream word).
 std::int64_t coord_register(std::int64_t raw, int coord_bits) {
@@ -47,6 +27,13 @@ std::int64_t coord_register(std::int64_t raw, int coord_bits) {
   const std::uint64_t u = static_cast<std::uint64_t>(raw) & mask;
   const std::uint64_t sign = std::uint64_t{1} << (coord_bits - 1);
   return static_cast<std::int64_t>(u ^ sign) - static_cast<std::int64_t>(sign);
+}
+
+constexpr std::uint64_t kLane21 = (std::uint64_t{1} << 21) - 1;
+
+/// Three 8-bit samples in the 21-bit lanes 0, 1, 2 of a 64-bit word.
+inline std::uint64_t lanes3(const std::uint8_t* p) {
+  return std::uint64_t{p[0]} | (std::uint64_t{p[1]} << 21) | (std::uint64_t{p[2]} << 42);
 }
 
 /// detail::FracToWeight of hls/ldc_bilinear.h: an F-bit fraction rounded half up to B bits.
@@ -192,6 +179,7 @@ void FastEngine::run_rows(const cv::Mat& src, cv::Mat& dst, int y_begin, int y_e
   const Acc half = Acc(1) << (2 * b - 1);
   const int shift = 2 * b;
   const S border = static_cast<S>(border_);
+  const std::uint64_t half02 = (std::uint64_t{half} << 32) | half;
   for (int y = y_begin; y < y_end; ++y) {
     S* out = dst.ptr<S>(y);
     const Tap* taps = taps_.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(out_w_);
@@ -226,6 +214,24 @@ void FastEngine::run_rows(const cv::Mat& src, cv::Mat& dst, int y_begin, int y_e
       const Acc ay = tap.ay;
       const Acc bx = one - ax;
       const Acc by = one - ay;
+      if constexpr (kCn == 3 && sizeof(S) == 1 && sizeof(Acc) == 4) {
+        // RGB8 with 32-bit sums (B <= 11): the horizontal stage of all three channels in the
+        // 21-bit lanes of one 64-bit word (a lane is at most 255 * 2^B < 2^20, so no lane carries
+        // into the next), the vertical stage of channels 0 and 2 in the 32-bit halves of another
+        // (at most 255 * 2^2B + 2^(2B-1) < 2^31). The same integers as the loop below, 8 instead
+        // of 12 multiplies.
+        const std::uint64_t top = lanes3(p) * bx + lanes3(p + kCn) * ax;
+        const std::uint64_t bot = lanes3(p + row) * bx + lanes3(p + row + kCn) * ax;
+        const std::uint64_t t02 = (top & kLane21) | ((top >> 42) << 32);
+        const std::uint64_t b02 = (bot & kLane21) | ((bot >> 42) << 32);
+        const std::uint64_t r02 = t02 * by + b02 * ay + half02;
+        const Acc r1 = static_cast<Acc>((top >> 21) & kLane21) * by +
+                       static_cast<Acc>((bot >> 21) & kLane21) * ay + half;
+        o[0] = static_cast<S>(static_cast<std::uint32_t>(r02) >> shift);
+        o[1] = static_cast<S>(r1 >> shift);
+        o[2] = static_cast<S>((r02 >> 32) >> shift);
+        continue;
+      }
       for (int c = 0; c < kCn; ++c) {
         const Acc top = Acc(p[c]) * bx + Acc(p[c + kCn]) * ax;
         const Acc bot = Acc(p[row + c]) * bx + Acc(p[row + c + kCn]) * ax;
