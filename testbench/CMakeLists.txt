@@ -36,6 +36,7 @@ ldc_test(calib/test_discorpy_io ldc_calib)
 ldc_test(calib/test_dots_calibrator ldc_calib)
 ldc_test(calib/test_dots_detect ldc_calib)
 ldc_test(host/flows/test_fast_engine ldc_flows)
+ldc_test(host/flows/test_fast_generators ldc_flows)
 ldc_test(host/lens/test_error_stats ldc_lens)
 ldc_test(host/fit/test_fitters ldc_fit)
 ldc_test(rtl_model/test_golden_vectors ldc_rtl)
@@ -70,7 +71,7 @@ target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
 foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone
-             correct_models correct_video dots_2560 bad_image_files bad_paths bad_values)
+             correct_models correct_video dots_2560 bad_image_files bad_paths bad_values sweep_formats)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/cli/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
             ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})
