@@ -65,6 +65,7 @@ ldc_test(host/util/test_enum_names ldc_util)
 ldc_test(host/util/test_image_io ldc_util)
 ldc_test(host/util/test_sha256 ldc_util)
 ldc_test(calib/test_target_renderer ldc_calib)
+ldc_test(host/flows/test_vector_oracles ldc_flows)
 # libsystemc needs an sc_main, which only the oracle test defines.
 target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 

@@ -85,6 +85,7 @@ namespace {
 /// The checks every frame of a core gets before it is corrected; returns it in the core's format.
 cv::Mat frame_for_core(const cv::Mat& frame, const LoadedCore& core, PixelKind kind,
                        const std::string& origin) {
+  check_preset_pixel(core.lut.format.preset, kind, origin + " into " + core.path, Error::kInput);
   cv::Mat img = image_for_format(frame, kind, origin);
   if (img.cols != core.src_width || img.rows != core.src_height)
     throw Error(origin + ": image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +

@@ -266,7 +266,20 @@ MapSource prepare_map_source(const GenerateRequest& req) {
   return ms;
 }
 
+void check_preset_pixel(Preset preset, PixelKind pixel, const std::string& what, Error::Code code) {
+  if (preset != Preset::kOpenCV || pixel_bits(pixel) <= 8) return;
+  throw Error(what + ": the opencv preset is bit-exact with cv::remap for 8-bit samples only; at " +
+                  std::to_string(pixel_bits(pixel)) +
+                  " bits OpenCV's 16-bit remap rounds ties to even and the core half up, so they "
+                  "differ by 1 at ties. Use --precision default (correctly rounded) for " +
+                  pixel_kind_name(pixel),
+              code);
+}
+
 GeneratedCore build_core(const GenerateRequest& req) {
+  if (req.pixel)
+    check_preset_pixel(req.preset, *req.pixel, "--pixel " + pixel_kind_name(*req.pixel),
+                       Error::kUsage);
   GeneratedCore core;
   MapSource ms = prepare_map_source(req);
   core.exact = std::move(ms.exact);

@@ -12,6 +12,7 @@
 #include "host/artifacts/core_file.h"
 #include "host/lens/backward_map.h"
 #include "host/lens/lens_model.h"
+#include "host/util/error.h"
 
 namespace ldc {
 
@@ -67,6 +68,12 @@ MapSource prepare_map_source(const GenerateRequest& request);
 /// Builds the core without writing anything. ldc::Error on bad input, a folding model, or a plan
 /// that exceeds the compiled capacity.
 GeneratedCore build_core(const GenerateRequest& request);
+
+/// The opencv preset is bit-exact with cv::remap for 8-bit samples only: OpenCV's 16-bit remap
+/// (CV_16UC1) rounds the output ties to even, the core half up, so 10- and 12-bit samples differ
+/// by 1 at ties (docs/oracles.md). Throws ldc::Error(code) "<what>: ..." for a preset and pixel
+/// format pair that does not hold this promise; returns otherwise.
+void check_preset_pixel(Preset preset, PixelKind pixel, const std::string& what, Error::Code code);
 
 /// "WxH" -> (w, h); ldc::Error(kUsage) naming the option otherwise.
 std::pair<int, int> parse_size(const std::string& text, const std::string& option);
