@@ -21,9 +21,11 @@ struct DotsCalibrationOptions {
   LineGroupingOptions grouping;
   VoFitOptions fit;
   /// Refine the coarse centre by a pattern search on the straightness of the corrected lines.
-  /// Off by default: on the sample images the criterion is flat to within a few px and the
-  /// coarse (curvature) centre is already at its minimum to < 1 px.
-  bool fine_center = false;
+  /// On by default: on targets rendered through known lenses (test_dots_calibrator,
+  /// DotsCalibrator.FamilyOfLensesAndCentres) the coarse (curvature) centre alone is up to a few
+  /// px off and its map error several times the fine one's (docs/calib-dots.md). It costs a few
+  /// hundred ms on a 5 Mpx target (docs/calib-dots.md, "Speed"). false = the coarse centre only.
+  bool fine_center = true;
   FineCenterOptions fine;
   /// Coarse centre: the interpolated zero of the curvature (find_center_coarse, the default) or
   /// discorpy's midpoint of the two lines around its sign change (find_center_coarse_midpoint),

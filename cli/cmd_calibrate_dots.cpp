@@ -23,6 +23,7 @@ namespace {
 struct DotsArgs {
   std::string image, out, report, plot, plot_before, export_discorpy;
   std::string polarity = "auto";
+  bool coarse = false, fine = false;  ///< --coarse-center, --fine-center
   DotsCalibrationOptions opt;
 };
 
@@ -32,6 +33,11 @@ void print_family(const char* label, const Residuals& r) {
 
 void run(DotsArgs& a) {
   a.opt.detect.polarity = dot_polarity_from_name(a.polarity);
+  if (a.coarse && a.fine)
+    throw Error("--coarse-center and --fine-center exclude each other", Error::kUsage);
+  // The fine search is the default; --discorpy-center reproduces discorpy's coarse centre, so it
+  // implies --coarse-center unless --fine-center is given too.
+  a.opt.fine_center = !(a.coarse || (a.opt.discorpy_center && !a.fine));
   if (a.opt.fit.num_coef < 1 || a.opt.fit.num_coef > 12)
     throw Error("--num-coef must be 1..12", Error::kUsage);
   const DotsCalibration c = calibrate_dots_file(a.image, a.opt);
@@ -43,9 +49,10 @@ void run(DotsArgs& a) {
       c.detection.pitch, c.detection.polarity == DotPolarity::kBright ? "bright" : "dark",
       c.lines.horizontal.size(), c.lines.vertical.size(), c.outliers_removed);
   std::printf("centre of distortion (%.3f, %.3f) px%s\n", c.lens.xcenter, c.lens.ycenter,
-              a.opt.center        ? " (given)"
-              : a.opt.fine_center ? " (fine search)"
-                                  : " (curvature zero crossing)");
+              a.opt.center            ? " (given)"
+              : a.opt.fine_center     ? " (fine search)"
+              : a.opt.discorpy_center ? " (discorpy's coarse midpoint)"
+                                      : " (curvature zero crossing)");
   std::printf("backward r_d/r_u = sum k_i r_u^i:");
   for (std::size_t i = 0; i < c.lens.radial.size(); ++i)
     std::printf(" k%zu=%.9g", i, c.lens.radial[i]);
@@ -114,9 +121,14 @@ void add_calibrate_dots_command(CLI::App& calibrate) {
   cmd->add_flag(
       "--discorpy-center", o.discorpy_center,
       "Coarse centre as discorpy's find_cod_coarse (midpoint of the lines around the curvature "
-      "sign change) instead of the interpolated zero: reproduces discorpy's centre");
-  cmd->add_flag("--fine-center", o.fine_center,
-                "Refine the centre by a straightness search around the coarse one");
+      "sign change) instead of the interpolated zero, and no fine search: reproduces discorpy's "
+      "centre");
+  cmd->add_flag("--fine-center", a->fine,
+                "Refine the centre by a straightness search around the coarse one (the default; "
+                "with --discorpy-center: refine discorpy's centre)");
+  cmd->add_flag("--coarse-center", a->coarse,
+                "The coarse centre only (curvature zero crossing, or discorpy's with "
+                "--discorpy-center), no straightness search: faster, less accurate");
   cmd->add_option("--fine-radius", o.fine.radius, "Fine search half-window, px")
       ->capture_default_str();
   cmd->add_option_function<std::vector<double>>(

@@ -2,6 +2,7 @@
 // Tests of the multi-view chessboard calibrator (calib/chessboard_calibrator.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -97,26 +98,50 @@ struct SyntheticViews {
   std::vector<std::vector<cv::Point2d>> truth;
 };
 
+/// A rational (CALIB_RATIONAL_MODEL) camera: the denominator 1 + k4 r^2 + k5 r^4 + k6 r^6 in use.
+LensModel true_rational_lens() {
+  LensModel lens = true_lens();
+  lens.camera = {505, 507, 317.5, 243.0};
+  lens.brown = {-0.12, 0.03, -0.0006, 0.0004, 0.0, 0.15, 0.02, 0.0};
+  lens.rational = true;
+  return lens;
+}
+
+/// A Kannala-Brandt fisheye camera (cv::fisheye), about 85 degrees across the 640 px width.
+LensModel true_fisheye_lens() {
+  LensModel lens;
+  lens.kind = LensKind::kFisheye;
+  lens.image_width = kWidth;
+  lens.image_height = kHeight;
+  lens.camera = {380, 381, 321.0, 241.5};
+  lens.fisheye = {-0.03, 0.004, -0.002, 0.0005};
+  return lens;
+}
+
+/// Renders and detects the views of kPoses (except the indices in `skip`) through `lens`.
+SyntheticViews render_views(const LensModel& lens, unsigned seed0, int supersample = 3,
+                            const std::vector<std::size_t>& skip = {}) {
+  SyntheticViews d;
+  for (std::size_t i = 0; i < kPoses.size(); ++i) {
+    if (std::find(skip.begin(), skip.end(), i) != skip.end()) continue;
+    const TargetSpec spec = place_board(kPoses[i], lens);
+    RenderOptions opt;
+    opt.supersample = supersample;
+    opt.blur_sigma = 1.0;
+    opt.noise_sigma = 1.0;
+    opt.seed = seed0 + static_cast<unsigned>(i);
+    d.images.push_back(render_target(spec, lens, kWidth, kHeight, opt));
+    d.views.push_back(
+        detect_chessboard(d.images.back(), kPattern, "synthetic" + std::to_string(i)));
+    d.truth.push_back(target_features_distorted(spec, lens));
+  }
+  std::printf("rendered %zu synthetic views through %s (seeds %u..%zu)\n", kPoses.size(),
+              describe_lens(lens).c_str(), seed0, seed0 + kPoses.size() - 1);
+  return d;
+}
+
 const SyntheticViews& synthetic_views() {
-  static const SyntheticViews data = [] {
-    SyntheticViews d;
-    const LensModel lens = true_lens();
-    for (std::size_t i = 0; i < kPoses.size(); ++i) {
-      const TargetSpec spec = place_board(kPoses[i], lens);
-      RenderOptions opt;
-      opt.supersample = 3;
-      opt.blur_sigma = 1.0;
-      opt.noise_sigma = 1.0;
-      opt.seed = 1000 + i;
-      d.images.push_back(render_target(spec, lens, kWidth, kHeight, opt));
-      d.views.push_back(
-          detect_chessboard(d.images.back(), kPattern, "synthetic" + std::to_string(i)));
-      d.truth.push_back(target_features_distorted(spec, lens));
-    }
-    std::printf("rendered %zu synthetic views (seeds 1000..%zu)\n", kPoses.size(),
-                1000 + kPoses.size() - 1);
-    return d;
-  }();
+  static const SyntheticViews data = render_views(true_lens(), 1000);
   return data;
 }
 
@@ -215,6 +240,48 @@ TEST(ChessboardCalibrator, SyntheticBrownViewsRecoverTheMap) {
   EXPECT_LE(own.max, 0.15);
   EXPECT_LE(r.rms_px, 0.1);
   for (const ViewResidual& v : r.views) EXPECT_FALSE(v.outlier) << v.source;
+}
+
+/// Synthetic views rendered through `truth`, calibrated with `model`: the recovered map against
+/// the true one (the oracle: the rendering lens, not the calibrator's own residual).
+void expect_ground_truth(const LensModel& truth, ChessboardModel model, unsigned seed0,
+                         double max_rms, double max_max,
+                         const std::vector<std::size_t>& skip = {}) {
+  const SyntheticViews d = render_views(truth, seed0, 2, skip);
+  std::vector<ChessboardView> found;
+  std::string missed;
+  for (std::size_t i = 0; i < d.views.size(); ++i) {
+    if (d.views[i].found)
+      found.push_back(d.views[i]);
+    else
+      missed += " " + std::to_string(i);
+  }
+  std::printf("%zu of %zu boards detected (missed:%s)\n", found.size(), d.views.size(),
+              missed.empty() ? " none" : missed.c_str());
+  EXPECT_EQ(found.size(), d.views.size()) << "boards detected";
+  ChessboardOptions opt;
+  opt.model = model;
+  const ChessboardCalibration r = calibrate_chessboard(found, {9, 6, kSquare}, opt);
+  const MapError own = map_error(truth, r.lens, false);
+  const MapError shared = map_error(truth, r.lens, true);
+  std::printf(
+      "%s: recovered %s\nreprojection rms %.4f px; map error (own geometry) rms %.4f max %.4f px; "
+      "with the true camera as output: rms %.4f max %.4f px\n",
+      chessboard_model_name(model).c_str(), describe_lens(r.lens).c_str(), r.rms_px, own.rms,
+      own.max, shared.rms, shared.max);
+  EXPECT_LE(own.rms, max_rms);
+  EXPECT_LE(own.max, max_max);
+  EXPECT_LE(r.rms_px, 0.1);
+}
+
+TEST(ChessboardCalibrator, SyntheticRationalViewsRecoverTheMap) {
+  expect_ground_truth(true_rational_lens(), ChessboardModel::kRational, 2000, 0.05, 0.15);
+}
+
+TEST(ChessboardCalibrator, SyntheticFisheyeViewsRecoverTheMap) {
+  // The three steepest corner poses (0, 1, 3) are not detected through this fisheye (OpenCV's
+  // detector, not the calibrator): they are left out, 9 views remain.
+  expect_ground_truth(true_fisheye_lens(), ChessboardModel::kFisheye, 3000, 0.05, 0.15, {0, 1, 3});
 }
 
 TEST(ChessboardCalibrator, OpenCvSamplesReachCalibrateCameraRms) {

@@ -212,6 +212,52 @@ TEST(DotsCalibrator, ParallelLineModelOfVoRecoversItToo) {
   expect_map_bounds(Scene{}, opt, 101);
 }
 
+// Ground truth over a family: barrel and pincushion lenses of different strength and order,
+// centres of distortion spread over the frame (none at the image centre), one noise seed each
+// (printed). The default (fine centre) meets the map bounds on every one; the coarse centre alone
+// is measured beside it, and the fine search must not be worse than it on any lens.
+TEST(DotsCalibrator, FamilyOfLensesAndCentres) {
+  struct Lens {
+    const char* name;
+    cv::Point2d center;
+    std::vector<double> backward;
+  };
+  const Lens family[] = {
+      {"mild barrel, left of centre", {741.6, 612.4}, {1.0, -2.0e-6, -1.5e-8, 0.0, 0.0}},
+      {"strong barrel, up right", {861.9, 548.2}, {1.0, -8.0e-6, -3.0e-8, 4.0e-12, 0.0}},
+      {"pincushion, low", {783.0, 640.5}, {1.0, 4.0e-6, 1.0e-8, 0.0, 0.0}},
+      {"barrel with a sign change, far right",
+       {905.3, 575.8},
+       {1.0, -6.0e-6, 2.0e-9, -1.0e-11, 0.0}},
+  };
+  unsigned seed = 301;
+  for (const Lens& l : family) {
+    Scene s;
+    s.lens.center = l.center;
+    s.lens.backward = l.backward;
+    std::printf("%s: centre (%.1f, %.1f), noise seed %u\n", l.name, l.center.x, l.center.y, seed);
+    const cv::Mat img = render(s, seed++);
+    DotsCalibrationOptions coarse_opt;
+    coarse_opt.fine_center = false;
+    const DotsCalibration fine = calibrate_dots(img, {}, "synthetic");
+    const DotsCalibration coarse = calibrate_dots(img, coarse_opt, "synthetic");
+    double rms = 0, mx = 0, scale = 0, crms = 0, cmx = 0, cscale = 0;
+    map_error(s.lens, fine.lens, &rms, &mx, &scale);
+    map_error(s.lens, coarse.lens, &crms, &cmx, &cscale);
+    std::printf(
+        "  fine (default): centre off by (%.3f, %.3f) px, map rms %.4f max %.4f px, centre %.0f ms"
+        "\n  coarse: centre off by (%.3f, %.3f) px, map rms %.4f max %.4f px, centre %.0f ms\n",
+        fine.lens.xcenter - l.center.x, fine.lens.ycenter - l.center.y, rms, mx, fine.timing.center,
+        coarse.lens.xcenter - l.center.x, coarse.lens.ycenter - l.center.y, crms, cmx,
+        coarse.timing.center);
+    EXPECT_LT(rms, 0.05) << l.name;
+    EXPECT_LT(mx, 0.15) << l.name;
+    EXPECT_NEAR(fine.lens.xcenter, l.center.x, 2.0) << l.name;
+    EXPECT_NEAR(fine.lens.ycenter, l.center.y, 2.0) << l.name;
+    EXPECT_LE(rms, crms * 1.05 + 0.005) << l.name << ": the fine centre is worse than the coarse";
+  }
+}
+
 TEST(DotsCalibrator, GivenCentreIsKept) {
   DotsCalibrationOptions opt;
   opt.center = cv::Point2d(812.3, 589.7);
@@ -318,14 +364,24 @@ TEST(DotsCalibrator, RealDotPattern01MeetsDiscorpyResiduals) {
   EXPECT_LE(c.after.vertical.all.mean, 0.068);
   EXPECT_GE(c.lines.horizontal.size(), 60u);
   EXPECT_GE(c.lines.vertical.size(), 90u);
-  // The curvature zero crossing, interpolated (docs/calib-dots.md, "Centre of distortion"):
-  // discorpy's find_cod_coarse takes the midpoint of the two lines around the sign change
-  // instead, (1252.15, 1008.91), within half a pitch (13 px) of it. Our straightness is
-  // 5x better at our centre than at discorpy's (checked in docs/calib-dots.md).
-  EXPECT_NEAR(c.lens.xcenter, 1256.85, 1.0);
-  EXPECT_NEAR(c.lens.ycenter, 1019.79, 1.0);
+  // External reference: discorpy's published centre (1252.15, 1008.91), from its own
+  // definition (midpoint of the two lines around the curvature sign change): ours is within half
+  // a pitch (13 px) of it, and the lines corrected around ours are straighter than around it
+  // (the same fit with discorpy's centre given).
   EXPECT_LT(std::abs(c.lens.xcenter - 1252.15), 13.0);
   EXPECT_LT(std::abs(c.lens.ycenter - 1008.91), 13.0);
+  DotsCalibrationOptions at_discorpy;
+  at_discorpy.center = cv::Point2d(1252.15, 1008.91);
+  const DotsCalibration d = calibrate_dots_file(path, at_discorpy);
+  std::printf("rms residual after: ours %.4f / %.4f px, at discorpy's centre %.4f / %.4f px\n",
+              c.after.horizontal.all.rms, c.after.vertical.all.rms, d.after.horizontal.all.rms,
+              d.after.vertical.all.rms);
+  EXPECT_LT(c.after.horizontal.all.rms, d.after.horizontal.all.rms);
+  EXPECT_LT(c.after.vertical.all.rms, d.after.vertical.all.rms);
+  // Regression only (what this code measured, 2026-12-17, with the fine centre by default):
+  // (1257.345, 1019.287); the coarse centre alone gave (1256.85, 1019.79).
+  EXPECT_NEAR(c.lens.xcenter, 1257.35, 1.0);
+  EXPECT_NEAR(c.lens.ycenter, 1019.29, 1.0);
   EXPECT_TRUE(c.monotonic.ok);
 }
 
@@ -336,6 +392,7 @@ TEST(DotsCalibrator, RealDotPattern01DiscorpyCentreWithinOnePixel) {
   LDC_REQUIRE_SHARED_FILE(path);
   DotsCalibrationOptions opt;
   opt.discorpy_center = true;
+  opt.fine_center = false;  // discorpy's coarse centre as it is (`--discorpy-center` in the CLI)
   const DotsCalibration c = calibrate_dots_file(path, opt);
   std::printf(
       "discorpy centre: (%.3f, %.3f); after: hor max %.3f mean %.4f, ver max %.3f mean %.4f px\n",

@@ -5,6 +5,7 @@
 // terms, the other lens models, and the memory target at full size.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -97,11 +98,45 @@ MeshFit mesh_fit(const Scene& s, int log2, bool fitted, double bound = kInf) {
   return quantize_mesh(fit_mesh_model(s.exact, s.w, s.h, o), s.exact, fmt(CoordMode::kMesh), bound);
 }
 
+/// The generator LUT's coordinate error, measured here rather than read from the fitter's report:
+/// the largest Euclidean distance from the exact map over the pixels whose exact source can reach
+/// the image (x in [-1, W), y in [-1, H)). Where one of the two positions is coded "outside" (or
+/// lies beyond that range) and the other is inside it, the error is the inside one's distance to
+/// the edge of the range: the nearest position that would give the same (border) output.
+double measured_max_error(const Scene& s, const QuantizedLut& lut) {
+  const double inv = std::ldexp(1.0, -lut.format.frac_bits);
+  auto reach = [&](double x, double y) { return x >= -1 && x < s.w && y >= -1 && y < s.h; };
+  auto edge = [&](double x, double y) { return std::min({x + 1, s.w - x, y + 1, s.h - y}); };
+  double worst = 0;
+  for (std::size_t i = 0; i < lut.size(); ++i) {
+    if (!s.exact.valid(i)) continue;
+    const bool out = lut.x[i] == lut.format.outside_raw;
+    const double x = static_cast<double>(lut.x[i]) * inv, y = static_cast<double>(lut.y[i]) * inv;
+    const double ex = s.exact.x[i], ey = s.exact.y[i];
+    const bool exact_in = reach(ex, ey);
+    if (exact_in && !out)
+      worst = std::max(worst, std::hypot(x - ex, y - ey));
+    else if (exact_in)
+      worst = std::max(worst, edge(ex, ey));
+    else if (!out && reach(x, y))
+      worst = std::max(worst, edge(x, y));
+  }
+  return worst;
+}
+
+/// The target check on an independent measurement, and the fitter's own figure must agree with it.
+template <class Fit>
+double checked_error(const Scene& s, const Fit& f) {
+  const double m = measured_max_error(s, f.lut);
+  EXPECT_NEAR(f.report.quantized.stats.max, m, 1e-9) << "the fitter's self-reported error";
+  return m;
+}
+
 TEST(FitPoly, BrownWithinTheEvaluatorIsExactBeforeQuantization) {
   const Scene s = barrel_half();
   const RadialFit f = poly_fit(s, 2, false);
   EXPECT_LT(f.report.fit_max, 1e-6);  // k1, k2 of a Brown lens are a degree-2 P(s)
-  EXPECT_LT(f.report.quantized.stats.max, 1.0 / 1024);
+  EXPECT_LT(checked_error(s, f), 1.0 / 1024);
   EXPECT_EQ(f.report.quantized.outside_mismatch, 0u);
   EXPECT_EQ(f.report.quantized.stats.count, 960u * 540u);
   // The report is the hardware-equivalent error of the LUT it returns.
@@ -113,11 +148,12 @@ TEST(FitTargets, BarrelPolyRadialAndMesh) {
   const Scene s = barrel_half();
   // 1080p targets: poly and radial <= 1/64 px; mesh at the equivalent spacing (8 px at half size
   // = 16 px at 1080p) <= 1/16 px, halved with the frame: <= 1/32 px.
-  EXPECT_LE(poly_fit(s, 4, true, 1.0 / 64).report.quantized.stats.max, 1.0 / 64);
-  EXPECT_LE(radial_fit(s, 1.0 / 64).report.quantized.stats.max, 1.0 / 64);
+  // The errors are measured here (measured_max_error), not taken from the fitters' reports.
+  EXPECT_LE(checked_error(s, poly_fit(s, 4, true, 1.0 / 64)), 1.0 / 64);
+  EXPECT_LE(checked_error(s, radial_fit(s, 1.0 / 64)), 1.0 / 64);
   const MeshFit fitted = mesh_fit(s, 3, true, 1.0 / 32);
   const MeshFit sampled = mesh_fit(s, 3, false);
-  EXPECT_LE(fitted.report.quantized.stats.max, 1.0 / 32);
+  EXPECT_LE(checked_error(s, fitted), 1.0 / 32);
   // Fitting the nodes beats sampling them on a curved map (before the Q12.6 rounding, which is
   // of the same size here and hides part of the gain after it).
   EXPECT_LT(fitted.report.fit_max, 0.7 * sampled.report.fit_max);
@@ -135,8 +171,8 @@ TEST(FitTargets, FisheyeRadialAndMeshMeetOneEighthPolyRefuses) {
   const Scene s = fisheye_half();
   // Targets 1/8 px at full size, halved with the frame: 1/16 px.
   const double bound = 1.0 / 16;
-  EXPECT_LE(radial_fit(s, bound).report.quantized.stats.max, bound);
-  EXPECT_LE(mesh_fit(s, 3, true, bound).report.quantized.stats.max, bound);
+  EXPECT_LE(checked_error(s, radial_fit(s, bound)), bound);
+  EXPECT_LE(checked_error(s, mesh_fit(s, 3, true, bound)), bound);
   try {
     poly_fit(s, 4, true, bound);
     ADD_FAILURE() << "a degree-4 polynomial in r^2 should not follow this fisheye to 1/16 px";
@@ -161,7 +197,7 @@ TEST(FitPoly, RealLensNeedsItsTangentialTerms) {
       make_scene(load_lens(std::string(LDC_SOURCE_DIR) + "/vectors/demo/left_intrinsics.yml"));
   const RadialFit with = poly_fit(s, 3, true);
   const RadialFit without = poly_fit(s, 3, false);
-  EXPECT_LE(with.report.quantized.stats.max, 1.0 / 64);
+  EXPECT_LE(checked_error(s, with), 1.0 / 64);
   EXPECT_GT(without.report.quantized.stats.max, 0.1);  // p1 = 0.00178 moves pixels by ~1 px
 }
 
@@ -173,7 +209,8 @@ TEST(FitPoly, RationalAndDiscorpyModelsAreApproximated) {
   rational.image_height = 120;
   rational.camera = CameraMatrix{130, 130, 79.5, 59.5};
   rational.brown = {-0.2, 0.05, 0, 0, 0, 0.1, 0.01, 0};
-  EXPECT_LE(poly_fit(make_scene(rational), 4, true).report.quantized.stats.max, 1.0 / 64);
+  const Scene rs = make_scene(rational);
+  EXPECT_LE(checked_error(rs, poly_fit(rs, 4, true)), 1.0 / 64);
   LensModel radial;
   radial.kind = LensKind::kRadial;
   radial.image_width = 160;
@@ -182,8 +219,8 @@ TEST(FitPoly, RationalAndDiscorpyModelsAreApproximated) {
   radial.ycenter = 58.6;
   radial.radial = {1.0, -6.0e-4, -8.0e-6, 0.0, 0.0};  // discorpy: odd powers of r too
   const Scene s = make_scene(radial);
-  EXPECT_LE(poly_fit(s, 4, false).report.quantized.stats.max, 1.0 / 16);
-  EXPECT_LE(radial_fit(s).report.quantized.stats.max, 1.0 / 64);
+  EXPECT_LE(checked_error(s, poly_fit(s, 4, false)), 1.0 / 16);
+  EXPECT_LE(checked_error(s, radial_fit(s)), 1.0 / 64);
 }
 
 TEST(FitMesh, EverySpacingOfTheHardwareIsFittedAndBeatsSampling) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -34,8 +35,9 @@ LensModel regression_lens() {
 }
 
 /// Recorded errors of the default formats on regression_lens(): the measured values when the
-/// bound was last set, rounded up by about 20 %. Tighten them when an improvement lands; a change
-/// that makes a default format worse fails here.
+/// bound was last set, rounded up by about 20 %. Oracle: regression only (the implementation's
+/// own figures); DefaultFormatsWithinDerivedBounds checks the same figures against derived bounds.
+/// Tighten them when an improvement lands; a change that makes a default format worse fails here.
 struct Recorded {
   CoordMode mode;
   double coord_max_px;     ///< quantized generator vs exact map
@@ -56,6 +58,20 @@ SweepRequest request(CoordMode mode) {
   return rq;
 }
 
+/// Largest step between horizontally (dx) or vertically adjacent taps of `img` extended by the
+/// border value `border` one pixel beyond each edge (the taps the core and the reference read).
+int max_step(const cv::Mat& img, int border, bool dx) {
+  auto tap = [&](int x, int y) {
+    return (x < 0 || y < 0 || x >= img.cols || y >= img.rows) ? border
+                                                              : int{img.at<std::uint8_t>(y, x)};
+  };
+  int g = 0;
+  for (int y = -1; y <= img.rows - (dx ? 0 : 1); ++y)
+    for (int x = -1; x <= img.cols - (dx ? 1 : 0); ++x)
+      g = std::max(g, std::abs(tap(x + (dx ? 1 : 0), y + (dx ? 0 : 1)) - tap(x, y)));
+  return g;
+}
+
 std::string excess(const std::string& what, double got, double bound, const std::string& unit) {
   std::ostringstream s;
   s << what << " " << got << unit << " exceeds the recorded bound " << bound << unit << " by "
@@ -63,7 +79,20 @@ std::string excess(const std::string& what, double got, double bound, const std:
   return s.str();
 }
 
-TEST(PrecisionRegression, DefaultFormatsStayWithinRecordedBounds) {
+// Each default format within its recorded bound (regression only) and, beside it, within bounds
+// not taken from the implementation (derived, docs/oracles.md):
+//  - full LUT: rounding each axis to F = 11 bits, the coordinate error is at most sqrt(2) 2^-12 px;
+//  - generators: within their contract, the default --max-coord-error (0.125 px);
+//  - pixels: |out - f64| <= e (Gx + Gy) + 1/2, e the measured coordinate error (the Euclidean
+//    maximum, >= each axis), Gx, Gy the largest adjacent steps of the sweep's test image with its
+//    border (B = F: the weights add no rounding).
+TEST(PrecisionRegression, DefaultFormatsStayWithinRecordedAndDerivedBounds) {
+  const MapSource ms = prepare_map_source(request(CoordMode::kLut).generate);
+  const SweepRequest probe = request(CoordMode::kLut);
+  const cv::Mat img = vector_test_image(ms.src_width, ms.src_height, CV_8UC1, 8, probe.image_seed);
+  const int border = static_cast<int>(probe.generate.border);
+  const int gx = max_step(img, border, true), gy = max_step(img, border, false);
+  std::printf("sweep image %dx%d: Gx %d, Gy %d grey levels per px\n", img.cols, img.rows, gx, gy);
   for (const Recorded& r : kRecorded) {
     const SweepResult res = run_sweep(request(r.mode));
     ASSERT_EQ(res.points.size(), 1u);
@@ -80,6 +109,12 @@ TEST(PrecisionRegression, DefaultFormatsStayWithinRecordedBounds) {
     EXPECT_LE(100.0 * p.pixel.frac_not_correctly_rounded, r.pct_not_rounded)
         << excess(mode + "share of pixels not correctly rounded",
                   100.0 * p.pixel.frac_not_correctly_rounded, r.pct_not_rounded, " %");
+    const double coord_bound =
+        r.mode == CoordMode::kLut ? std::sqrt(2.0) * std::ldexp(1.0, -12) : kDefaultMaxCoordError;
+    const double pixel_bound = p.coord.stats.max * (gx + gy) + 0.5;
+    std::printf("         derived bounds: coord %.6f px, pixel %.4f\n", coord_bound, pixel_bound);
+    EXPECT_LE(p.coord.stats.max, coord_bound) << mode << "derived coordinate bound";
+    EXPECT_LE(p.pixel.max_abs, pixel_bound) << mode << "derived pixel bound";
   }
 }
 
