@@ -307,6 +307,16 @@ EOF2
     expect_error 3 "rgb.png: image (3 channel(s), 8-bit) cannot feed pixel format mono8" -- \
       "$ldc" correct --config "$work/mono8/core.json" --in "$work/rgb.png" --out "$work/x.png"
     [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
+    # The opencv preset is cv::remap-exact at 8 bits only (docs/oracles.md): refused at 12 bits
+    # in generate (exit 2) and for a 16-bit image into an opencv core without --pixel (exit 3).
+    expect_error 2 "the opencv preset is bit-exact with cv::remap for 8-bit samples only" -- \
+      "$ldc" generate --lens "$lens" --precision opencv --pixel mono12 --out "$work/cv12"
+    [ ! -e "$work/cv12/core.json" ] || fail "a refused generate left a core.json"
+    "$ldc" generate --lens "$lens" --precision opencv --out "$work/cv" >/dev/null \
+      || fail "generate opencv"
+    expect_error 3 "g16.png into" -- "$ldc" correct --config "$work/cv/core.json" \
+      --in "$work/g16.png" --out "$work/x.png"
+    [ ! -e "$work/x.png" ] || fail "a refused correct wrote its output"
     # The calibrators read through the same check: a truncated chessboard view is refused.
     expect_error 3 "trunc.jpg: truncated JPEG" -- "$ldc" calibrate chessboard --pattern 9x6 \
       --images "$img" "$work/trunc.jpg" --out "$work/lens.json"
