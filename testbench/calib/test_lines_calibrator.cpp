@@ -411,10 +411,20 @@ TEST(LinesCalibrator, DiscorpyLinePattern01Residuals) {
   EXPECT_NEAR(c.lines.pitch, 62.3, 1.0);
   EXPECT_GT(b.horizontal.all.max, 2.0);
   EXPECT_GT(b.vertical.all.max, 1.8);
-  // Measured 0.204 / 0.144 max, 0.0220 / 0.0187 mean, 0.0285 / 0.0241 rms (docs/calib-lines.md):
-  // the maxima do not reach discorpy's published ~0.18 / ~0.106 (7 neighbouring points of one
-  // horizontal line 150 px from the centre; the first two vertical lines near the corners). The
-  // bounds guard the measured figures.
+  // External reference: discorpy 1.7.0 re-run on the same image (../shared/data/discorpy/README.md,
+  // demo_04: max 0.156 / 0.126, mean 0.016 / 0.018, rms 0.023 / 0.026 px, hor / ver). Ours is at
+  // most 1.4x those on every statistic, and better than discorpy's vertical rms. Its maxima do not
+  // reach discorpy's (docs/calib-lines.md, "Not reached").
+  const double discorpy[2][3] = {{0.156, 0.016, 0.023}, {0.126, 0.018, 0.026}};
+  const ResidualStats* fam[2] = {&a.horizontal.all, &a.vertical.all};
+  for (int f = 0; f < 2; ++f) {
+    EXPECT_LE(fam[f]->max, 1.4 * discorpy[f][0]) << (f ? "vertical" : "horizontal") << " max";
+    EXPECT_LE(fam[f]->mean, 1.4 * discorpy[f][1]) << (f ? "vertical" : "horizontal") << " mean";
+    EXPECT_LE(fam[f]->rms, 1.4 * discorpy[f][2]) << (f ? "vertical" : "horizontal") << " rms";
+  }
+  EXPECT_LT(a.vertical.all.rms, discorpy[1][2]);
+  // Regression only: the measured 0.204 / 0.144 max, 0.0220 / 0.0187 mean, 0.0285 / 0.0241 rms
+  // (docs/calib-lines.md) plus about 12 %.
   EXPECT_LT(a.horizontal.all.max, 0.23);
   EXPECT_LT(a.vertical.all.max, 0.17);
   EXPECT_LT(a.horizontal.all.mean, 0.025);
