@@ -410,6 +410,10 @@ EOF3
       --out-size 1000000x480 \
       --out "$work/o"
     [ ! -e "$work/o/core.json" ] || fail "a refused generate left a core.json"
+    # The dot calibrator's centre: fine by default, --coarse-center for the coarse one, not both.
+    expect_error 2 "--coarse-center and --fine-center exclude each other" -- "$ldc" calibrate dots \
+      --image "$img" --coarse-center --fine-center --out "$work/dots.json"
+    [ ! -e "$work/dots.json" ] || fail "a refused calibrate dots wrote its lens"
     # A bound no format meets: exit 6, the verdict printed once (it was printed twice).
     out="$("$ldc" sweep --lens "$lens" --max-coord-error 0.000001 --coord-frac 4..5 \
       --out "$work/sweep" 2>&1)"; rc=$?
