@@ -37,6 +37,10 @@ find_package(verilator QUIET HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
 if(verilator_FOUND)
   add_test(NAME Rtl.VerilatorLint
            COMMAND ${VERILATOR_BIN} --lint-only -Wall -sv --top-module ldc_core_top ${LDC_RTL_SOURCES})
+  # The iCE40 place-and-route wrapper of scripts/synth (the core at its 320 x 8 opencv build).
+  add_test(NAME Rtl.VerilatorLintIce40Top
+           COMMAND ${VERILATOR_BIN} --lint-only -Wall -sv --top-module ldc_ice40_top ${LDC_RTL_SOURCES}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/synth/ldc_ice40_top.sv)
   # ldc_verilog: ldc_core_top Verilated once per pixel format and precision of the golden vectors
   # (class Vldc_<pixel>_<preset>; hls/ldc_config.h: default F = B = 11, opencv F = B = 5), all in
   # one library so the Verilator runtime is linked once. -O1 and one thread: the build stays
@@ -61,6 +65,9 @@ if(verilator_FOUND)
   get_target_property(dirs ldc_verilog INTERFACE_INCLUDE_DIRECTORIES)
   set_target_properties(ldc_verilog PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${dirs}")
   set(LDC_HAVE_VERILATOR ON PARENT_SCOPE)
+  option(LDC_VERILOG_MODEL "ldc correct/simulate --model verilog: link the Verilated RTL into ldc" ON)
+  set(LDC_VERILOG_MODEL ${LDC_VERILOG_MODEL} PARENT_SCOPE)
 else()
+  set(LDC_VERILOG_MODEL OFF PARENT_SCOPE)
   message(WARNING "verilator not found: the RTL co-simulation is not built (scripts/setup installs it)")
 endif()

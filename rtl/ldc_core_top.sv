@@ -100,6 +100,10 @@ module ldc_core_top #(
   localparam int LC_W = $clog2(LUT_FIFO_DEPTH + 1);
   localparam int OF_W = (OUT_FIFO_DEPTH > 1) ? $clog2(OUT_FIFO_DEPTH) : 1;
   localparam int OC_W = $clog2(OUT_FIFO_DEPTH + 1);
+  // Row-period arithmetic (t_abs, frame bases, due periods) is modulo 2^TW: only differences are
+  // used, and every difference compared is below 2 MAX_HEIGHT + 2^(CI-1) + 3 in magnitude
+  // (docs/rtl.md, "Narrow period arithmetic"), so TW bits give the values 32 or 64 bits give.
+  localparam int TW = $clog2(2 * MAX_HEIGHT + (1 << (CI - 1)) + 3) + 2;
   localparam int PW = 14;  // signed tap positions (-2^(CI-1) .. MAX + 1)
   localparam int HW = PIXEL_BITS + WEIGHT_BITS;  // UQ{P}.{B}
   localparam int VW = PIXEL_BITS + 2 * WEIGHT_BITS + 1;  // UQ{P}.{2B} + rounding carry
@@ -132,7 +136,7 @@ module ldc_core_top #(
     end
   endgenerate
 
-  function automatic logic [31:0] sat_add(input logic [31:0] v, input logic [2:0] inc);
+  function automatic logic [31:0] sat_add(input logic [31:0] v, input logic [3:0] inc);
     logic [32:0] s;
     s = {1'b0, v} + 33'(inc);
     sat_add = s[32] ? 32'hFFFF_FFFF : s[31:0];
@@ -185,16 +189,19 @@ module ldc_core_top #(
   logic [31:0] w_data, r_data;
   logic [3:0] w_strb;
   logic [1:0] b_resp, r_resp;
-  // Counters (saturating) and evidence registers.
-  logic [31:0] c_sched, c_outside, c_partial, c_stream_err, c_in_pixels, c_out_pixels, c_cycles;
-  logic [31:0] c_dropped, c_frames_in, c_frames_out, c_reads_early, c_reads_late, c_in_stall;
+  // Counters (saturating at 2^32 - 1) and evidence registers. Counter i reads at 0x080 + 4 i.
+  localparam int NCNT = 13;
+  localparam int C_SCHED = 0, C_OUTSIDE = 1, C_PARTIAL = 2, C_STREAM_ERR = 3, C_IN_PIXELS = 4;
+  localparam int C_OUT_PIXELS = 5, C_CYCLES = 6, C_DROPPED = 7, C_FRAMES_IN = 8;
+  localparam int C_FRAMES_OUT = 9, C_READS_EARLY = 10, C_READS_LATE = 11, C_IN_STALL = 12;
+  logic [31:0] cnt[NCNT];
   logic [31:0] latency_last;
   logic [RB:0] line_rows_hwm;
   logic [LC_W-1:0] lut_hwm;
   logic [OC_W-1:0] out_hwm;
   logic [FC_W-1:0] frame_hwm;
   // Row periods.
-  logic [31:0] t_abs;  // absolute row period (mod 2^32; only differences are used)
+  logic [TW-1:0] t_abs;  // absolute row period (mod 2^TW; only differences are used)
   logic [TM_W-1:0] t_mod;  // t_abs mod MOD2H
   logic [31:0] since_period, p_meas, last_sol_cycle, cycle;
   logic last_start_real;
@@ -203,7 +210,7 @@ module ldc_core_top #(
   logic in_frame_open;
   logic [DW-1:0] in_w, in_h;
   logic [WORD-1:0] in_border;
-  logic [31:0] in_base;
+  logic [TW-1:0] in_base;
   logic [DW-1:0] in_row, in_col;
   logic w_rp;
   logic [TM_W-1:0] w_amod;  // (absolute row of the open line) mod MOD2H
@@ -216,7 +223,7 @@ module ldc_core_top #(
   logic [DW-1:0] fr_in_w[FD], fr_in_h[FD], fr_out_w[FD], fr_out_h[FD], fr_lat[FD];
   logic [RB-1:0] fr_rows[FD];
   logic [WORD-1:0] fr_border[FD];
-  logic [31:0] fr_base[FD];
+  logic [TW-1:0] fr_base[FD];
   logic [3:0] fr_id[FD];
   logic [FD_W-1:0] fr_head;
   logic [FC_W-1:0] fr_count, fetch_off;
@@ -236,7 +243,7 @@ module ldc_core_top #(
   logic s1_valid;
   logic [FD_W-1:0] s1_frame;
   logic [DW-1:0] s1_u, s1_v;
-  logic [31:0] s1_due;
+  logic [TW-1:0] s1_due;
   logic signed [PW-1:0] s1_x0, s1_y0;
   logic [WB-1:0] s1_ax, s1_ay;
   logic [3:0] s1_inside;  // bit 2*dy+dx
@@ -276,21 +283,26 @@ module ldc_core_top #(
   logic [31:0] w_data_d, r_data_d;
   logic [3:0] w_strb_d;
   logic [1:0] b_resp_d, r_resp_d;
-  logic [31:0] c_sched_d, c_outside_d, c_partial_d, c_stream_err_d, c_in_pixels_d;
-  logic [31:0] c_out_pixels_d, c_cycles_d, c_dropped_d, c_frames_in_d, c_frames_out_d;
-  logic [31:0] c_reads_early_d, c_reads_late_d, c_in_stall_d, latency_last_d;
+  // Counter i: cnt_now[i] after this clock's CLEAR (the value a read returns), then one
+  // saturating add of cnt_inc[i], the sum of this clock's events (saturating addition of
+  // non-negative steps is associative, so one adder per counter gives the same value).
+  logic [31:0] cnt_d[NCNT], cnt_now[NCNT];
+  logic [3:0] cnt_inc[NCNT];
+  logic cnt_clear;
+  logic [31:0] latency_last_d;
   logic [RB:0] line_rows_hwm_d;
   logic [LC_W-1:0] lut_hwm_d;
   logic [OC_W-1:0] out_hwm_d;
   logic [FC_W-1:0] frame_hwm_d;
-  logic [31:0] t_abs_d, since_period_d, p_meas_d, last_sol_cycle_d;
+  logic [TW-1:0] t_abs_d;
+  logic [31:0] since_period_d, p_meas_d, last_sol_cycle_d;
   logic [TM_W-1:0] t_mod_d, t_mod_inc;
   logic last_start_real_d;
   logic [2:0] in_state_d;
   logic in_frame_open_d;
   logic [DW-1:0] in_w_d, in_h_d, in_row_d, in_col_d;
   logic [WORD-1:0] in_border_d;
-  logic [31:0] in_base_d;
+  logic [TW-1:0] in_base_d;
   logic w_rp_d;
   logic [TM_W-1:0] w_amod_d;
   logic fill_rest_d, drop_eol_d, hold_valid_d, drop_run_d, last_frame_valid_d;
@@ -316,7 +328,7 @@ module ldc_core_top #(
   logic s1_valid_d;
   logic [FD_W-1:0] s1_frame_d;
   logic [DW-1:0] s1_u_d, s1_v_d;
-  logic [31:0] s1_due_d;
+  logic [TW-1:0] s1_due_d;
   logic signed [PW-1:0] s1_x0_d, s1_y0_d;
   logic [WB-1:0] s1_ax_d, s1_ay_d;
   logic [3:0] s1_inside_d;
@@ -343,11 +355,11 @@ module ldc_core_top #(
   logic [WORD-1:0] wval;
   logic wr;
   logic cfg_ok, credit, issue_now, late;
-  logic [31:0] t_next;
+  logic [TW-1:0] t_next;
   logic [TM_W-1:0] t_next_mod;
   logic [FD_W-1:0] hf, sf;
-  logic [31:0] head_due;
-  logic signed [32:0] row_dist[2];
+  logic [TW-1:0] head_due;
+  logic signed [TW:0] row_dist[2];
   logic readable[2];
   logic [1:0] row_taps[2];
   logic [TM_W-1:0] amod[2];
@@ -409,20 +421,9 @@ module ldc_core_top #(
     r_data_d = r_data;
     b_resp_d = b_resp;
     r_resp_d = r_resp;
-    c_sched_d = c_sched;
-    c_outside_d = c_outside;
-    c_partial_d = c_partial;
-    c_stream_err_d = c_stream_err;
-    c_in_pixels_d = c_in_pixels;
-    c_out_pixels_d = c_out_pixels;
-    c_cycles_d = c_cycles;
-    c_dropped_d = c_dropped;
-    c_frames_in_d = c_frames_in;
-    c_frames_out_d = c_frames_out;
-    c_reads_early_d = c_reads_early;
-    c_reads_late_d = c_reads_late;
-    c_in_stall_d = c_in_stall;
     latency_last_d = latency_last;
+    for (int i = 0; i < NCNT; i++) cnt_inc[i] = '0;
+    cnt_clear = 1'b0;
     line_rows_hwm_d = line_rows_hwm;
     lut_hwm_d = lut_hwm;
     out_hwm_d = out_hwm;
@@ -561,10 +562,10 @@ module ldc_core_top #(
     lut_acc = s_axis_lut_tvalid && s_axis_lut_tready;
     out_acc = m_axis_video_tvalid && m_axis_video_tready;
     hf = fr_head;
-    head_due = fr_base[hf] + 32'(iss_v) + 32'(fr_lat[hf]);
+    head_due = fr_base[hf] + TW'(iss_v) + TW'(fr_lat[hf]);
 
     // ---- observe ports ----
-    if (s_axis_video_tvalid && !s_axis_video_tready) c_in_stall_d = sat_add(c_in_stall_d, 3'd1);
+    if (s_axis_video_tvalid && !s_axis_video_tready) cnt_inc[C_IN_STALL] = 4'd1;
 
     // ---- AXI4-Lite ----
     if (s_axi_ctrl_bvalid && s_axi_ctrl_bready) b_valid_d = 1'b0;
@@ -601,19 +602,7 @@ module ldc_core_top #(
               if (w_data_d[1]) commit_pending_d = 1'b1;
               if (w_data_d[2]) begin
                 // CLEAR: counters and high-water marks.
-                c_sched_d = '0;
-                c_outside_d = '0;
-                c_partial_d = '0;
-                c_stream_err_d = '0;
-                c_in_pixels_d = '0;
-                c_out_pixels_d = '0;
-                c_cycles_d = '0;
-                c_dropped_d = '0;
-                c_frames_in_d = '0;
-                c_frames_out_d = '0;
-                c_reads_early_d = '0;
-                c_reads_late_d = '0;
-                c_in_stall_d = '0;
+                cnt_clear = 1'b1;
                 latency_last_d = '0;
                 line_rows_hwm_d = '0;
                 lut_hwm_d = lut_count;
@@ -627,6 +616,10 @@ module ldc_core_top #(
         endcase
       end
     end
+    // CONTROL.CLEAR of this clock wins over this clock's events, except the input stall
+    // observed before the register write (the cycle model's order).
+    for (int i = 0; i < NCNT; i++)
+      cnt_now[i] = cnt_clear ? '0 : (i == C_IN_STALL) ? sat_add(cnt[i], cnt_inc[i]) : cnt[i];
     if (s_axi_ctrl_arvalid && s_axi_ctrl_arready) begin
       addr = s_axi_ctrl_araddr;
       rresp_v = 2'd0;
@@ -652,19 +645,19 @@ module ldc_core_top #(
         16'h050: rdv = 32'(ac_rows_d);
         16'h054: rdv = 32'(ac_lat_d);
         16'h058: rdv = 32'(ac_border_d);
-        16'h080: rdv = c_sched_d;
-        16'h084: rdv = c_outside_d;
-        16'h088: rdv = c_partial_d;
-        16'h08C: rdv = c_stream_err_d;
-        16'h090: rdv = c_in_pixels_d;
-        16'h094: rdv = c_out_pixels_d;
-        16'h098: rdv = c_cycles_d;
-        16'h09C: rdv = c_dropped_d;
-        16'h0A0: rdv = c_frames_in_d;
-        16'h0A4: rdv = c_frames_out_d;
-        16'h0A8: rdv = c_reads_early_d;
-        16'h0AC: rdv = c_reads_late_d;
-        16'h0B0: rdv = c_in_stall_d;
+        16'h080: rdv = cnt_now[C_SCHED];
+        16'h084: rdv = cnt_now[C_OUTSIDE];
+        16'h088: rdv = cnt_now[C_PARTIAL];
+        16'h08C: rdv = cnt_now[C_STREAM_ERR];
+        16'h090: rdv = cnt_now[C_IN_PIXELS];
+        16'h094: rdv = cnt_now[C_OUT_PIXELS];
+        16'h098: rdv = cnt_now[C_CYCLES];
+        16'h09C: rdv = cnt_now[C_DROPPED];
+        16'h0A0: rdv = cnt_now[C_FRAMES_IN];
+        16'h0A4: rdv = cnt_now[C_FRAMES_OUT];
+        16'h0A8: rdv = cnt_now[C_READS_EARLY];
+        16'h0AC: rdv = cnt_now[C_READS_LATE];
+        16'h0B0: rdv = cnt_now[C_IN_STALL];
         16'h0B4, 16'h0B8, 16'h0BC, 16'h0D8, 16'h0DC: rdv = '0;  // mesh / generator: none
         16'h0C0: rdv = latency_last_d;
         16'h0C4: rdv = p_meas_d;
@@ -691,7 +684,7 @@ module ldc_core_top #(
           // SOF inside a line: pad it, fill the missing rows, then start the held frame.
           flags_d = flags_d | ST_SOF_UNEXPECTED |
               ((32'(in_row) < 32'(in_h) - 1) ? ST_LINES_MISSING : 32'd0);
-          c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+          cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
           hold_valid_d = 1'b1;
           hold_data_d = s_axis_video_tdata;
           hold_user_d = s_axis_video_tuser;
@@ -734,7 +727,7 @@ module ldc_core_top #(
             drop_eol_d = 1'b0;
             if (in_frame_open) begin
               flags_d = flags_d | ST_LINES_MISSING;
-              c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+              cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
               hold_valid_d = 1'b1;
               hold_data_d = s_axis_video_tdata;
               hold_user_d = s_axis_video_tuser;
@@ -751,7 +744,7 @@ module ldc_core_top #(
               b_last = s_axis_video_tlast;
             end
           end else begin
-            c_dropped_d = sat_add(c_dropped_d, 3'd1);
+            cnt_inc[C_DROPPED] = cnt_inc[C_DROPPED] + 4'd1;
             if (s_axis_video_tlast) begin
               drop_eol_d = 1'b0;
               in_state_d = in_frame_open ? S_GAP : S_WAIT_SOF;
@@ -764,7 +757,7 @@ module ldc_core_top #(
     if (b_go && in_state_d == S_GAP) begin
       if (b_user) begin
         flags_d = flags_d | ST_LINES_MISSING;
-        c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+        cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
         if (!b_from_hold) begin
           hold_valid_d = 1'b1;
           hold_data_d = b_data;
@@ -791,7 +784,7 @@ module ldc_core_top #(
     end else if (b_go) begin  // S_WAIT_SOF, S_DROP_FRAME
       if (!b_user) begin
         if (b_from_hold) hold_valid_d = 1'b0;
-        c_dropped_d = sat_add(c_dropped_d, 3'd1);
+        cnt_inc[C_DROPPED] = cnt_inc[C_DROPPED] + 4'd1;
         if (in_state_d == S_WAIT_SOF && !drop_run) begin
           // Right after a frame's last line (within two line periods) they are extra lines,
           // otherwise a frame without its SOF.
@@ -799,7 +792,7 @@ module ldc_core_top #(
           flags_d = flags_d | ((last_frame_valid &&
                                  ({1'b0, cycle - last_sol_cycle} < {p_meas, 1'b0})) ?
                                    ST_LINES_EXTRA : ST_SOF_MISSING);
-          c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+          cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
         end
       end else if (!can_row || fr_count >= FC_W'(FD) || !enable) begin
         if (!b_from_hold) begin
@@ -833,18 +826,18 @@ module ldc_core_top #(
           32'(ac_rows_d) <= 32'(MAX_ROWS) && 32'(ac_lat_d) <= 32'(MAX_HEIGHT);
       if (!cfg_ok) begin
         flags_d = flags_d | ST_CONFIG_ERROR;
-        c_dropped_d = sat_add(c_dropped_d, 3'd1);
+        cnt_inc[C_DROPPED] = cnt_inc[C_DROPPED] + 4'd1;
         in_state_d = S_DROP_FRAME;
       end else begin
         in_w_d = ac_in_w_d;
         in_h_d = ac_in_h_d;
         in_border_d = ac_border_d;
-        in_base_d = t_abs + 1;
+        in_base_d = t_abs + 1'b1;
         if (p_meas == '0) p_meas_d = (ac_in_w_d > ac_out_w_d) ? 32'(ac_in_w_d) : 32'(ac_out_w_d);
         fr_push = 1'b1;
         sof_we = 1'b1;
         next_id_d = next_id + 1'b1;
-        c_frames_in_d = sat_add(c_frames_in_d, 3'd1);
+        cnt_inc[C_FRAMES_IN] = cnt_inc[C_FRAMES_IN] + 4'd1;
         last_frame_valid_d = 1'b1;
         in_frame_open_d = 1'b1;
         fill_rest_d = 1'b0;
@@ -873,17 +866,17 @@ module ldc_core_top #(
       wr = 1'b1;
       wcol = in_col_d;
       wval = unpack(b_data);
-      c_in_pixels_d = sat_add(c_in_pixels_d, 3'd1);
+      cnt_inc[C_IN_PIXELS] = cnt_inc[C_IN_PIXELS] + 4'd1;
       if (in_col_d == in_w_d - 1'b1) begin
         if (!b_last) begin
           flags_d = flags_d | ST_EOL_MISSING;
-          c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+          cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
           drop_eol_d = 1'b1;
         end
         do_finish = 1'b1;
       end else if (b_last) begin
         flags_d = flags_d | ST_EOL_EARLY;
-        c_stream_err_d = sat_add(c_stream_err_d, 3'd1);
+        cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
         in_col_d = in_col_d + 1'b1;
         in_state_d = S_PAD;
       end else begin
@@ -913,7 +906,7 @@ module ldc_core_top #(
     if (!sol && !frame_was_open && p_meas_d != '0 && {1'b0, since_period} + 33'd1 >= {1'b0, p_meas_d} &&
         !rows_pending)
       sol = 1'b1;
-    t_next = t_abs + (sol ? 32'd1 : 32'd0);
+    t_next = t_abs + TW'(sol);
     t_next_mod = sol ? t_mod_inc : t_mod;
 
     // ---- output side ----
@@ -921,9 +914,9 @@ module ldc_core_top #(
         32'(OUT_FIFO_DEPTH);
     front_beat = out_mem[out_head];
     if (out_acc) begin
-      c_out_pixels_d = sat_add(c_out_pixels_d, 3'd1);
+      cnt_inc[C_OUT_PIXELS] = cnt_inc[C_OUT_PIXELS] + 4'd1;
       if (front_beat[6]) latency_last_d = cycle - sof_cycle[front_beat[3:0]];  // user
-      if (front_beat[4]) c_frames_out_d = sat_add(c_frames_out_d, 3'd1);  // eof
+      if (front_beat[4]) cnt_inc[C_FRAMES_OUT] = cnt_inc[C_FRAMES_OUT] + 4'd1;  // eof
       out_head_d = (out_head == OF_W'(OUT_FIFO_DEPTH - 1)) ? '0 : out_head + 1'b1;
       out_count_d = out_count_d - 1'b1;
     end
@@ -965,10 +958,10 @@ module ldc_core_top #(
     issue_now = s1_valid && ($signed(s1_due - t_next) <= 0) && credit;
     if (issue_now) begin
       for (int d = 0; d < 2; d++) begin
-        // t - (base + y0 + dy), mod 2^32: the row window only needs small differences.
-        row_dist[d] = 33'($signed(t_next - fr_base[sf] - 32'(s1_y0) - 32'(d)));
+        // t - (base + y0 + dy), mod 2^TW: the row window only needs small differences.
+        row_dist[d] = (TW + 1)'($signed(t_next - fr_base[sf] - TW'(s1_y0) - TW'(d)));
         row_taps[d] = s1_inside[2*d+:2];
-        readable[d] = row_dist[d] >= 1 && row_dist[d] <= $signed(33'(fr_rows[sf])) - 1;
+        readable[d] = row_dist[d] >= 1 && row_dist[d] <= $signed((TW + 1)'(fr_rows[sf])) - 1;
         if (row_taps[d] != 2'b00) begin
           if (!readable[d]) begin
             late = 1'b1;
@@ -979,8 +972,9 @@ module ldc_core_top #(
           end
         end
         // Slot of the tap row from the current period: (t - dist) mod 2H, dist < 2H.
-        amod[d] = (33'(t_next_mod) >= row_dist[d]) ? TM_W'(33'(t_next_mod) - row_dist[d]) :
-            TM_W'(33'(t_next_mod) + 33'(MOD2H) - row_dist[d]);
+        amod[d] = ((TW + 1)'(t_next_mod) >= row_dist[d]) ?
+            TM_W'((TW + 1)'(t_next_mod) - row_dist[d]) :
+            TM_W'((TW + 1)'(t_next_mod) + (TW + 1)'(MOD2H) - row_dist[d]);
       end
       n_inside = 3'(s1_inside[0]) + 3'(s1_inside[1]) + 3'(s1_inside[2]) + 3'(s1_inside[3]);
       for (int k = 0; k < 4; k++) begin
@@ -994,19 +988,19 @@ module ldc_core_top #(
       end
       if (late) begin
         flags_d = flags_d | ST_SCHED;
-        c_sched_d = sat_add(c_sched_d, 3'd1);
+        cnt_inc[C_SCHED] = cnt_inc[C_SCHED] + 4'd1;
       end else if (n_inside == 3'd0) begin
         flags_d = flags_d | ST_OUTSIDE;
-        c_outside_d = sat_add(c_outside_d, 3'd1);
+        cnt_inc[C_OUTSIDE] = cnt_inc[C_OUTSIDE] + 4'd1;
       end else begin
         if (n_inside != 3'd4) begin
           flags_d = flags_d | ST_PARTIAL;
-          c_partial_d = sat_add(c_partial_d, 3'd1);
+          cnt_inc[C_PARTIAL] = cnt_inc[C_PARTIAL] + 4'd1;
         end
         if (depth > line_rows_hwm_d) line_rows_hwm_d = depth;
       end
-      c_reads_early_d = sat_add(c_reads_early_d, n_early);
-      c_reads_late_d = sat_add(c_reads_late_d, n_late);
+      cnt_inc[C_READS_EARLY] = cnt_inc[C_READS_EARLY] + 4'(n_early);
+      cnt_inc[C_READS_LATE] = cnt_inc[C_READS_LATE] + 4'(n_late);
       s2_valid_d = 1'b1;
       for (int k = 0; k < 4; k++) s2_use_d[k] = readable[k>>1] && s1_inside[k];
       s2_prow_d = fr_base[sf][0] ^ s1_y0[0];
@@ -1044,7 +1038,7 @@ module ldc_core_top #(
       s1_frame_d = s0_frame;
       s1_u_d = s0_u;
       s1_v_d = s0_v;
-      s1_due_d = fr_base[s0_frame] + 32'(s0_v) + 32'(fr_lat[s0_frame]);
+      s1_due_d = fr_base[s0_frame] + TW'(s0_v) + TW'(fr_lat[s0_frame]);
       s1_x0_d = fx0;
       s1_y0_d = fy0;
       s1_ax_d = weight_of(xr[COORD_FRAC-1:0]);
@@ -1093,7 +1087,9 @@ module ldc_core_top #(
       fr_count_d = fr_count_d + 1'b1;
       if (fr_count_d > frame_hwm_d) frame_hwm_d = fr_count_d;
     end
-    c_cycles_d = sat_add(c_cycles_d, 3'd1);
+    cnt_inc[C_CYCLES] = cnt_inc[C_CYCLES] + 4'd1;
+    for (int i = 0; i < NCNT; i++)
+      cnt_d[i] = (i == C_IN_STALL) ? cnt_now[i] : sat_add(cnt_now[i], cnt_inc[i]);
   end
 
   // Line-buffer write port: the open line's bank pair, one pixel per clock.
@@ -1168,19 +1164,7 @@ module ldc_core_top #(
       r_data <= '0;
       b_resp <= '0;
       r_resp <= '0;
-      c_sched <= '0;
-      c_outside <= '0;
-      c_partial <= '0;
-      c_stream_err <= '0;
-      c_in_pixels <= '0;
-      c_out_pixels <= '0;
-      c_cycles <= '0;
-      c_dropped <= '0;
-      c_frames_in <= '0;
-      c_frames_out <= '0;
-      c_reads_early <= '0;
-      c_reads_late <= '0;
-      c_in_stall <= '0;
+      for (int i = 0; i < NCNT; i++) cnt[i] <= '0;
       latency_last <= '0;
       line_rows_hwm <= '0;
       lut_hwm <= '0;
@@ -1255,19 +1239,7 @@ module ldc_core_top #(
       r_data <= r_data_d;
       b_resp <= b_resp_d;
       r_resp <= r_resp_d;
-      c_sched <= c_sched_d;
-      c_outside <= c_outside_d;
-      c_partial <= c_partial_d;
-      c_stream_err <= c_stream_err_d;
-      c_in_pixels <= c_in_pixels_d;
-      c_out_pixels <= c_out_pixels_d;
-      c_cycles <= c_cycles_d;
-      c_dropped <= c_dropped_d;
-      c_frames_in <= c_frames_in_d;
-      c_frames_out <= c_frames_out_d;
-      c_reads_early <= c_reads_early_d;
-      c_reads_late <= c_reads_late_d;
-      c_in_stall <= c_in_stall_d;
+      for (int i = 0; i < NCNT; i++) cnt[i] <= cnt_d[i];
       latency_last <= latency_last_d;
       line_rows_hwm <= line_rows_hwm_d;
       lut_hwm <= lut_hwm_d;
