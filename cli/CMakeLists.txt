@@ -7,6 +7,14 @@ add_library(ldc_cli STATIC
   cmd_render_target.cpp cmd_report.cpp
   cmd_simulate.cpp cmd_sweep.cpp cmd_vectors.cpp simulate.cpp)
 target_link_libraries(ldc_cli PUBLIC ldc_calib ldc_rtl ldc_host CLI11::CLI11 ldc::project)
+# `--model verilog` (cli/verilog_model.h): the Verilated RTL when LDC_VERILOG_MODEL is ON (the
+# default when Verilator is found, rtl/CMakeLists.txt), else a refusal naming the reason.
+if(LDC_VERILOG_MODEL)
+  target_sources(ldc_cli PRIVATE verilog_model.cpp)
+  target_link_libraries(ldc_cli PRIVATE ldc_verilog)
+else()
+  target_sources(ldc_cli PRIVATE verilog_model_absent.cpp)
+endif()
 # `report` and `report-modes` default to data in (or beside) the source tree, whatever the cwd.
 set_source_files_properties(cmd_report.cpp cmd_modes_report.cpp PROPERTIES
   COMPILE_DEFINITIONS LDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
+#include "cli/verilog_model.h"
 #include "host/flows/correct.h"
 #include "host/util/error.h"
 #include "rtl_model/rtl_runner.h"
@@ -44,10 +45,11 @@ void add_correct_command(CLI::App& app) {
   cmd->add_option("--report", a->report, "Write a JSON report (error statistics, N, L, memory)")
       ->check(output_file());
   cmd->add_option("--model", a->model,
-                  "Which model runs the frame: fast (bit-exact engine), hls (C simulation) or rtl "
-                  "(cycle-level model); all give the same pixels")
+                  "Which model runs the frame: fast (bit-exact engine), hls (C simulation), rtl "
+                  "(cycle-level model) or verilog (the Verilated RTL, LUT cores); all give the "
+                  "same pixels")
       ->capture_default_str()
-      ->check(CLI::IsMember({"fast", "hls", "rtl"}));
+      ->check(CLI::IsMember({"fast", "hls", "rtl", "verilog"}));
   cmd->add_option("--threads", a->threads, "fast model: row bands in parallel (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 256));
@@ -66,6 +68,7 @@ void add_correct_command(CLI::App& app) {
       opt.runner = [](const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
         return run_rtl_model(src, kind, core);
       };
+    if (a->model == "verilog") opt.runner = cli::run_verilog_model;
     opt.config = a->config;
     opt.input = a->in;
     opt.output = a->out;

@@ -32,6 +32,11 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--report", a->report, "Write the JSON report")->check(output_file());
   cmd->add_flag("--check-hls", a->check_hls,
                 "Also run the HLS model on every frame and count differing samples");
+  cmd->add_option("--model", a->model,
+                  "rtl (the cycle model) or verilog (the Verilated RTL in lockstep with it; LUT "
+                  "cores, default FIFO depths)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"rtl", "verilog"}));
   cmd->add_option("--lut-fifo", a->params.lut_fifo_depth, "LUT prefetch FIFO depth (words)")
       ->capture_default_str();
   cmd->add_option("--out-fifo", a->params.out_fifo_depth, "Output FIFO depth (beats)")

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "cli/verilog_model.h"
 #include "host/flows/correct.h"
 #include "host/flows/generate.h"
 #include "host/util/error.h"
@@ -55,6 +56,7 @@ SimulateResult simulate(const SimulateOptions& opt) {
   // A poly/radial/mesh core runs the model's cycle-level generator (registers, table and mesh
   // nodes programmed like the hardware); a lut core streams core.lut on s_axis_lut.
   const LoadedCore core = load_core(opt.config);
+  if (opt.model == "verilog") cli::check_verilog_core(core);
   if (timing.width != core.src_width || timing.height != core.src_height)
     throw Error("--timing " + opt.timing + " has an active area of " +
                     std::to_string(timing.width) + "x" + std::to_string(timing.height) +
@@ -90,13 +92,14 @@ SimulateResult simulate(const SimulateOptions& opt) {
   ro.params = opt.params;
   ro.generator = generator_config_of(core);
   const bool use_gen = ro.generator.source != CoordSource::kLutStream;
+  const auto run_model = opt.model == "verilog" ? cli::run_verilog : run_rtl;
   RtlRunResult run;
   if (opt.vcd.empty()) {
-    run = run_rtl(frames, kind, core.lut, core.regs, ro);
+    run = run_model(frames, kind, core.lut, core.regs, ro);
   } else {
     atomic_write(opt.vcd, [&](const std::string& tmp) {
       ro.vcd_path = tmp;
-      run = run_rtl(frames, kind, core.lut, core.regs, ro);
+      run = run_model(frames, kind, core.lut, core.regs, ro);
     });
   }
   if (!run.finished)
@@ -145,7 +148,7 @@ SimulateResult simulate(const SimulateOptions& opt) {
   res.report =
       json{{"format", "ldc-simulate-report"},
            {"version", kSimulateReportVersion},
-           {"model", "rtl"},
+           {"model", opt.model},
            {"config", opt.config},
            {"mode", core.config.value("mode", std::string("lut"))},
            {"coordinate_source",

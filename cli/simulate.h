@@ -21,6 +21,7 @@ struct SimulateOptions {
   std::string vcd;                   ///< VCD trace file ("" = none), written atomically
   std::string report;                ///< JSON report ("" = none), written atomically
   bool check_hls = false;            ///< also run the HLS model on every frame and compare
+  std::string model = "rtl";         ///< rtl (cycle model) or verilog (the Verilated RTL)
   RtlParams params;
 };
 

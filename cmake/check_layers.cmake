@@ -4,7 +4,7 @@
 # vendor simulation headers (ap_*.h, hls_stream.h) only where the hls layer may be used.
 # Usage: cmake -DSOURCE_DIR=<repo> -P check_layers.cmake
 cmake_minimum_required(VERSION 3.20)
-set(layers hls util lens analysis hw fit sim artifacts flows calib rtl_model cli)
+set(layers hls util lens analysis hw fit sim artifacts flows calib rtl_model rtl cli)
 set(allowed_hls       hls)
 set(allowed_util      util)
 set(allowed_lens      util lens)
@@ -16,14 +16,15 @@ set(allowed_artifacts hls util lens hw fit sim artifacts)
 set(allowed_flows     hls util lens analysis hw fit sim artifacts flows)
 set(allowed_calib     util lens calib)
 set(allowed_rtl_model hls util lens analysis hw fit sim artifacts flows rtl_model)
-set(allowed_cli       hls util lens analysis hw fit sim artifacts flows calib rtl_model cli)
+set(allowed_rtl       hls util lens analysis hw fit sim artifacts flows rtl_model rtl)
+set(allowed_cli       hls util lens analysis hw fit sim artifacts flows calib rtl_model rtl cli)
 
 function(layer_of_path rel out)  # rel: path relative to the repository root
   if(rel MATCHES "^hls/")
     set(${out} hls PARENT_SCOPE)
   elseif(rel MATCHES "^host/([a-z]+)/")
     set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
-  elseif(rel MATCHES "^(calib|rtl_model|cli)/")
+  elseif(rel MATCHES "^(calib|rtl_model|rtl|cli)/")
     set(${out} ${CMAKE_MATCH_1} PARENT_SCOPE)
   else()
     set(${out} "" PARENT_SCOPE)
@@ -32,7 +33,8 @@ endfunction()
 
 file(GLOB_RECURSE sources RELATIVE ${SOURCE_DIR}
   ${SOURCE_DIR}/host/*.h ${SOURCE_DIR}/host/*.cpp ${SOURCE_DIR}/calib/*.h ${SOURCE_DIR}/calib/*.cpp
-  ${SOURCE_DIR}/rtl_model/*.h ${SOURCE_DIR}/rtl_model/*.cpp ${SOURCE_DIR}/cli/*.h
+  ${SOURCE_DIR}/rtl_model/*.h ${SOURCE_DIR}/rtl_model/*.cpp ${SOURCE_DIR}/rtl/*.h
+  ${SOURCE_DIR}/rtl/*.cpp ${SOURCE_DIR}/cli/*.h
   ${SOURCE_DIR}/cli/*.cpp)
 set(bad 0)
 set(edges 0)

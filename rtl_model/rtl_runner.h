@@ -77,6 +77,11 @@ struct RtlRunResult {
 RtlRunResult run_rtl(const std::vector<cv::Mat>& frames, PixelKind kind, const QuantizedLut& lut,
                      const CoreRegisters& regs, const RtlRunOptions& options = RtlRunOptions());
 
+/// The argument checks of run_rtl (ldc::Error as documented there), for other runners of the
+/// same shape.
+void check_run_args(const std::vector<cv::Mat>& frames, PixelKind kind, const QuantizedLut& lut,
+                    const RtlRunOptions& options);
+
 /// The OpenCV image type of a pixel format (CV_8UC1, CV_8UC3 or CV_16UC1).
 int image_type_of(PixelKind kind);
 /// ldc::Error (kInput) unless `src` is an image of `kind`'s type, at least 2x2.
@@ -86,4 +91,9 @@ void check_image(const cv::Mat& src, PixelKind kind);
 std::uint32_t border_word(PixelKind kind, std::uint32_t sample);
 
 }  // namespace rtl
+
+/// The first frame of a finished run in run_hls_model's shape (an all-zero image if no frame
+/// came out); ldc::Error if the run did not finish.
+HlsRun hls_run_of(const rtl::RtlRunResult& run, PixelKind kind, const QuantizedLut& lut);
+
 }  // namespace ldc

@@ -203,6 +203,38 @@ EOF2
     cmp "$work/mesh_fast.png" "$work/mesh_rtl.png" || fail "mesh: fast and rtl outputs differ"
     echo "ok: correct models"
     ;;
+  verilog_model)
+    # --model verilog runs the Verilated RTL (in lockstep with the cycle model): the same bytes
+    # as rtl and hls through correct, the same frames through simulate; generator cores refused.
+    generate
+    out="$("$ldc" correct --model verilog --config "$work/core/core.json" --in "$img" \
+      --out "$work/verilog.png" --report "$work/verilog.json" 2>&1)"; rc=$?
+    if [ "$rc" -ne 0 ] && grep -q "built without the Verilated RTL" <<<"$out"; then
+      echo "skip: $out"; exit 77
+    fi
+    [ "$rc" -eq 0 ] || fail "correct --model verilog: $out"
+    grep -q '"model": "verilog"' "$work/verilog.json" || fail "verilog report does not name its model"
+    "$ldc" correct --model rtl --config "$work/core/core.json" --in "$img" --out "$work/rtl.png" \
+      >/dev/null || fail "correct --model rtl"
+    "$ldc" correct --model hls --config "$work/core/core.json" --in "$img" --out "$work/hls.png" \
+      >/dev/null || fail "correct --model hls"
+    cmp "$work/verilog.png" "$work/rtl.png" || fail "verilog and rtl outputs differ"
+    cmp "$work/verilog.png" "$work/hls.png" || fail "verilog and hls outputs differ"
+    "$ldc" simulate --model verilog --config "$work/core/core.json" --timing 640x480+24+3 \
+      --frames 2 --out-ready random:0.9:7 --check-hls --report "$work/sim.json" \
+      >"$work/sim.txt" || fail "simulate --model verilog: $(cat "$work/sim.txt")"
+    grep -q "0 differing samples in 2" "$work/sim.txt" || fail "simulate --model verilog --check-hls: $(cat "$work/sim.txt")"
+    grep -q '"model": "verilog"' "$work/sim.json" || fail "simulate report does not name its model"
+    "$ldc" generate --lens "$lens" --mode mesh --out "$work/mesh" >/dev/null || fail "generate --mode mesh"
+    expect_error 2 "only the LUT core (MODE 0) is written in RTL" -- "$ldc" correct --model verilog \
+      --config "$work/mesh/core.json" --in "$img" --out "$work/mesh_verilog.png"
+    [ ! -e "$work/mesh_verilog.png" ] || fail "a refused run wrote its output"
+    expect_error 2 "only the LUT core (MODE 0) is written in RTL" -- "$ldc" simulate --model verilog \
+      --config "$work/mesh/core.json" --timing 640x480+24+3
+    expect_error 2 "default FIFO depths" -- "$ldc" simulate --model verilog \
+      --config "$work/core/core.json" --timing 640x480+24+3 --lut-fifo 4
+    echo "ok: verilog model"
+    ;;
   correct_video)
     # An MJPG .avi of the demo frame, written byte by byte (no encoder needed), corrected to .avi
     # and .mp4; the report counts the frames and gives frames/s; the output reads back.

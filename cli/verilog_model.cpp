@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: Apache-2.0
+// `--model verilog`: the Verilated ldc_core_top (library ldc_verilog, one class per pixel format
+// and preset) behind run_rtl's drivers, in lockstep with the cycle model.
+#include "cli/verilog_model.h"
+
+#include <Vldc_mono10_default.h>
+#include <Vldc_mono12_default.h>
+#include <Vldc_mono12_opencv.h>
+#include <Vldc_mono8_default.h>
+#include <Vldc_mono8_opencv.h>
+#include <Vldc_rgb8_default.h>
+#include <Vldc_rgb8_opencv.h>
+
+#include <string>
+
+#include "host/hw/coord_modes.h"
+#include "host/util/error.h"
+#include "rtl/cosim/verilog_core.h"
+#include "rtl_model/rtl_run_core.h"
+
+namespace ldc {
+namespace cli {
+
+namespace {
+
+using hw::PrecisionDefault;
+using hw::PrecisionOpenCV;
+
+template <class V, class Px, class Precision>
+rtl::RtlRunResult run_variant(const std::vector<cv::Mat>& frames, const QuantizedLut& lut,
+                              const CoreRegisters& regs, const rtl::RtlRunOptions& opt) {
+  using Core = rtl::LockstepCore<V, Px, Precision>;
+  try {
+    return rtl::run_detail::run_core<Px, Core>(frames, lut, regs, opt);
+  } catch (const rtl::CosimMismatch& e) {
+    throw Error(std::string("the Verilated RTL and the cycle model differ at ") + e.what(),
+                Error::kHardware);
+  }
+}
+
+}  // namespace
+
+bool verilog_model_available() {
+  return true;
+}
+
+rtl::RtlRunResult run_verilog(const std::vector<cv::Mat>& frames, PixelKind kind,
+                              const QuantizedLut& lut, const CoreRegisters& regs,
+                              const rtl::RtlRunOptions& options) {
+  rtl::check_run_args(frames, kind, lut, options);
+  if (options.generator.source != rtl::CoordSource::kLutStream)
+    throw Error(
+        "--model verilog: only the LUT core (MODE 0) is written in RTL; the poly, radial and mesh "
+        "generators are not, so a generator core cannot run on the Verilated RTL (use --model "
+        "rtl, the cycle model's generator)",
+        Error::kUsage);
+  const rtl::RtlParams d;
+  if (options.params.lut_fifo_depth != d.lut_fifo_depth ||
+      options.params.out_fifo_depth != d.out_fifo_depth ||
+      options.params.frame_fifo_depth != d.frame_fifo_depth ||
+      options.params.max_line_rows != d.max_line_rows)
+    throw Error("--model verilog: the Verilated RTL is built with the default FIFO depths (LUT " +
+                    std::to_string(d.lut_fifo_depth) + ", output " +
+                    std::to_string(d.out_fifo_depth) + ", frames " +
+                    std::to_string(d.frame_fifo_depth) +
+                    "); --lut-fifo, --out-fifo and "
+                    "--frame-fifo need --model rtl",
+                Error::kUsage);
+  if (!options.vcd_path.empty())
+    throw Error("--model verilog: the VCD trace is the cycle model's (--model rtl)", Error::kUsage);
+  const bool cv = lut.format.preset == Preset::kOpenCV;
+  switch (kind) {
+    case PixelKind::kMono8:
+      return cv ? run_variant<Vldc_mono8_opencv, PixelMono8, PrecisionOpenCV>(frames, lut, regs,
+                                                                              options)
+                : run_variant<Vldc_mono8_default, PixelMono8, PrecisionDefault>(frames, lut, regs,
+                                                                                options);
+    case PixelKind::kRgb8:
+      return cv ? run_variant<Vldc_rgb8_opencv, PixelRgb8, PrecisionOpenCV>(frames, lut, regs,
+                                                                            options)
+                : run_variant<Vldc_rgb8_default, PixelRgb8, PrecisionDefault>(frames, lut, regs,
+                                                                              options);
+    case PixelKind::kMono10:
+      if (cv)
+        throw Error(
+            "--model verilog: no Verilated RTL for mono10 with the opencv preset "
+            "(rtl/CMakeLists.txt "
+            "builds mono8, rgb8 and mono12 with both presets, mono10 with the default one)",
+            Error::kUsage);
+      return run_variant<Vldc_mono10_default, PixelMono10, PrecisionDefault>(frames, lut, regs,
+                                                                             options);
+    case PixelKind::kMono12:
+      return cv ? run_variant<Vldc_mono12_opencv, PixelMono12, PrecisionOpenCV>(frames, lut, regs,
+                                                                                options)
+                : run_variant<Vldc_mono12_default, PixelMono12, PrecisionDefault>(frames, lut, regs,
+                                                                                  options);
+  }
+  throw Error("unknown pixel format");
+}
+
+void check_verilog_core(const LoadedCore& core) {
+  if (core.mode != CoordMode::kLut)
+    throw Error("--model verilog: only the LUT core (MODE 0) is written in RTL; this is a " +
+                    coord_mode_name(core.mode) +
+                    " core, whose generator is not (use --model rtl or hls)",
+                Error::kUsage);
+}
+
+HlsRun run_verilog_model(const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+  check_verilog_core(core);
+  return hls_run_of(run_verilog({src}, kind, core.lut, core.regs, rtl::RtlRunOptions()), kind,
+                    core.lut);
+}
+
+}  // namespace cli
+}  // namespace ldc
