@@ -231,6 +231,8 @@ SimulateResult simulate(const SimulateOptions& opt) {
                 timing.name.c_str(), timing.line_total(), timing.frame_lines(), opt.frames,
                 ready_pattern_name(ready).c_str());
   out << buf;
+  if (opt.model == "verilog")
+    out << "  model: the Verilated RTL (in lockstep with the cycle model, equal at every clock)\n";
   std::snprintf(buf, sizeof buf,
                 "  latency: %llu clocks (%.2f line periods: L = %d rows + %d pipeline clocks)",
                 static_cast<unsigned long long>(s.latency_first),

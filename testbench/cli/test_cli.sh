@@ -225,6 +225,7 @@ EOF2
       >"$work/sim.txt" || fail "simulate --model verilog: $(cat "$work/sim.txt")"
     grep -q "0 differing samples in 2" "$work/sim.txt" || fail "simulate --model verilog --check-hls: $(cat "$work/sim.txt")"
     grep -q '"model": "verilog"' "$work/sim.json" || fail "simulate report does not name its model"
+    grep -q "model: the Verilated RTL" "$work/sim.txt" || fail "simulate summary does not name its model"
     "$ldc" generate --lens "$lens" --mode mesh --out "$work/mesh" >/dev/null || fail "generate --mode mesh"
     expect_error 2 "only the LUT core (MODE 0) is written in RTL" -- "$ldc" correct --model verilog \
       --config "$work/mesh/core.json" --in "$img" --out "$work/mesh_verilog.png"
