@@ -55,6 +55,7 @@ SimulateResult simulate(const SimulateOptions& opt) {
   // A poly/radial/mesh core runs the model's cycle-level generator (registers, table and mesh
   // nodes programmed like the hardware); a lut core streams core.lut on s_axis_lut.
   const LoadedCore core = load_core(opt.config);
+  check_compiled_model_fits(core, opt.config, "cycle");  // "... use --model fast" (ldc correct)
   if (timing.width != core.src_width || timing.height != core.src_height)
     throw Error("--timing " + opt.timing + " has an active area of " +
                     std::to_string(timing.width) + "x" + std::to_string(timing.height) +

@@ -71,7 +71,8 @@ target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
 foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone
-             correct_models correct_video dots_2560 bad_image_files bad_paths bad_values sweep_formats)
+             correct_models correct_video dots_2560 bad_image_files bad_paths bad_values sweep_formats
+             wide_core)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/cli/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
             ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})

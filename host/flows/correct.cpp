@@ -110,28 +110,37 @@ void check_accounting(const HlsRun& run) {
                 Error::kHardware);
 }
 
+}  // namespace
+
+void check_compiled_model_fits(const LoadedCore& core, const std::string& config,
+                               const std::string& model) {
+  const CoreCapacity compiled;
+  const bool fits =
+      std::max(core.src_width, core.lut.width) <= compiled.max_width &&
+      std::max({core.src_height, core.lut.height, core.regs.latency_rows}) <= compiled.max_height &&
+      core.regs.line_rows <= compiled.max_line_rows &&
+      core.lut.format.int_bits == hw::kLutCoordIntBits;
+  if (!fits)
+    throw Error(
+        config + ": the " + model + " model is the compiled core (" +
+            std::to_string(compiled.max_width) + "x" + std::to_string(compiled.max_height) + ", " +
+            std::to_string(compiled.max_line_rows) + " line-buffer rows) and " +
+            "this core needs " + std::to_string(std::max(core.src_width, core.lut.width)) + "x" +
+            std::to_string(std::max({core.src_height, core.lut.height, core.regs.latency_rows})) +
+            " with " + std::to_string(core.regs.line_rows) +
+            " rows; use --model fast (ldc correct)",
+        Error::kCapacity);
+}
+
+namespace {
+
 /// Runs frames through the chosen model; the fast engine prepares the LUT once.
 class FrameRunner {
  public:
   FrameRunner(const CorrectOptions& opt, const LoadedCore& core, PixelKind kind)
       : opt_(opt), core_(core), kind_(kind) {
     if (opt.runner) {
-      // The HLS C simulation and the cycle model are the compiled core (hls/ldc_config.h).
-      const CoreCapacity compiled;
-      const bool fits = std::max(core.src_width, core.lut.width) <= compiled.max_width &&
-                        std::max({core.src_height, core.lut.height, core.regs.latency_rows}) <=
-                            compiled.max_height &&
-                        core.regs.line_rows <= compiled.max_line_rows &&
-                        core.lut.format.int_bits == hw::kLutCoordIntBits;
-      if (!fits)
-        throw Error(opt.config + ": the " + opt.model_name + " model is the compiled core (" +
-                        std::to_string(compiled.max_width) + "x" +
-                        std::to_string(compiled.max_height) + ", " +
-                        std::to_string(compiled.max_line_rows) + " line-buffer rows) and " +
-                        "this core needs " + std::to_string(core.src_width) + "x" +
-                        std::to_string(core.src_height) + " with " +
-                        std::to_string(core.regs.line_rows) + " rows; use --model fast",
-                    Error::kCapacity);
+      check_compiled_model_fits(core, opt.config, opt.model_name);
     } else {
       FastOptions fo;
       fo.threads = opt.threads;

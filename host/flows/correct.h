@@ -49,6 +49,12 @@ cv::Mat image_for_format(const cv::Mat& img, PixelKind kind, const std::string& 
 /// whole sequence.
 CorrectResult correct_image(const CorrectOptions& options);
 
+/// The HLS C simulation and the cycle model are the compiled core (hls/ldc_config.h: 2048x2048,
+/// 256 line-buffer rows, Q12 coordinates). ldc::Error(kCapacity) naming `model`, the compiled
+/// capacity, what `core` (read from `config`) needs and "use --model fast" when it does not fit.
+void check_compiled_model_fits(const LoadedCore& core, const std::string& config,
+                               const std::string& model);
+
 /// JSON of the statistics (shared by reports).
 nlohmann::json to_json(const PixelErrorStats& s);
 nlohmann::json to_json(const CoordErrorStats& s);

@@ -435,6 +435,26 @@ EOF3
       --out "$work/refused"
     echo "ok: sweep formats"
     ;;
+  wide_core)
+    # A 2560-wide LUT core (beyond the compiled 2048): the fast model corrects it; the HLS C
+    # simulation, the cycle model (correct --model rtl, simulate) refuse with exit 5 and say what
+    # to use, writing nothing.
+    lens="$src/vectors/demo/left_intrinsics.yml"
+    "$ldc" generate --lens "$lens" --out-size 2560x200 --out "$work/core" >/dev/null \
+      || fail "generate 2560x200"
+    img="$src/vectors/demo/left01.jpg"
+    "$ldc" correct --config "$work/core/core.json" --in "$img" --out "$work/fast.png" >/dev/null \
+      || fail "correct --model fast of a 2560-wide core"
+    for model in hls rtl; do
+      expect_error 5 "needs 2560x480 with .* rows; use --model fast" -- "$ldc" correct \
+        --model "$model" --config "$work/core/core.json" --in "$img" --out "$work/$model.png"
+      [ ! -e "$work/$model.png" ] || fail "a refused --model $model wrote its output"
+    done
+    expect_error 5 "the cycle model is the compiled core (2048x2048" -- "$ldc" simulate \
+      --config "$work/core/core.json" --timing 640x480p60 --report "$work/sim.json"
+    [ ! -e "$work/sim.json" ] || fail "a refused simulate wrote its report"
+    echo "ok: wide core"
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 exit 0
