@@ -58,13 +58,13 @@ void add_correct_command(CLI::App& app) {
     opt.progress = ::isatty(STDERR_FILENO) != 0;
     if (a->model == "hls")
       opt.runner = [](const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
-        return run_hls_model(src, kind, core.lut, core.regs);
+        return run_hls_pipeline(src, kind, core);
       };
     // The loaded-core overload: a poly/radial/mesh core runs the cycle model's own generator
     // block (registers, table, s_axis_mesh), not the LUT the host generated from it.
     if (a->model == "rtl")
       opt.runner = [](const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
-        return run_rtl_model(src, kind, core);
+        return run_rtl_pipeline(src, kind, core);
       };
     opt.config = a->config;
     opt.input = a->in;

@@ -30,6 +30,9 @@ struct GenerateArgs {
   int coef_bits = 0;
   double max_coord_error = kDefaultMaxCoordError;
   std::string rom_formats;  // empty: default_rom_formats()
+  std::string tone;         // empty: no tone stage
+  int tone_out_bits = 0;    // 0: the spec's default
+  bool tone_bypass = false;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -103,6 +106,12 @@ void run(const GenerateArgs& a) {
   if (a.max_width > 0) req.max_width = a.max_width;
   if (a.max_rows > 0) req.max_rows = a.max_rows;
   req.map_options.clip_invalid = a.clip;
+  if (!a.tone.empty()) req.tone = a.tone;
+  if (a.tone_out_bits > 0) req.tone_out_bits = a.tone_out_bits;
+  req.tone_bypass = a.tone_bypass;
+  if (a.tone_bypass && a.tone.empty()) throw Error("--tone-bypass needs --tone", Error::kUsage);
+  if (a.tone_out_bits > 0 && a.tone.empty())
+    throw Error("--tone-out-bits needs --tone", Error::kUsage);
   GeneratedCore core = build_core(req);
   if (req.pixel && a.border > static_cast<std::uint32_t>((1 << pixel_bits(*req.pixel)) - 1))
     throw Error(
@@ -116,6 +125,14 @@ void run(const GenerateArgs& a) {
             << core.lut.format.int_bits << "." << core.lut.format.frac_bits << " x 2)\n"
             << "  line buffer N = " << lb["rows"] << " rows, latency L = " << lb["latency_rows"]
             << " rows (capacity " << lb["capacity_rows"] << ")\n";
+  if (core.tone) {
+    std::cout << "  tone stage: " << core.tone->method << ", " << core.tone->in_bits << " -> "
+              << core.tone->out_bits << " bits";
+    if (core.tone->method == "cho")
+      std::cout << " (Cf " << core.tone->cf << ", Min " << core.tone->min_level << ", Max "
+                << core.tone->max_level << ")";
+    std::cout << " -> " << a.out << "/tone.*\n";
+  }
   const CoreCapacity need = capacity_needed(core.plan);
   const bool fits = need.max_width <= hw::kMaxWidth && need.max_height <= hw::kMaxHeight &&
                     need.max_line_rows <= hw::kMaxLineRows;
@@ -199,6 +216,14 @@ void add_generate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--pixel", args->pixel, "Pin the pixel format: mono8 | rgb8 | mono10 | mono12")
       ->check(CLI::IsMember(enum_names(kPixelKindNames)));
+  cmd->add_option("--tone", args->tone,
+                  "Tone stage behind the core (needs --pixel): gamma:G, srgb, bt709, a stats.json "
+                  "(Cho's operator) or an `ldc tone` output (its manifest.json or directory)");
+  cmd->add_option("--tone-out-bits", args->tone_out_bits,
+                  "Tone stage output bits, 8..12 (default 8, or the tone ROM's)")
+      ->check(CLI::Range(8, 12));
+  cmd->add_flag("--tone-bypass", args->tone_bypass,
+                "Program the tone stage bypassed (samples MSB-aligned to --tone-out-bits)");
   cmd->add_flag("--clip", args->clip,
                 "Clip a folding (non-monotonic) model at its largest valid radius instead of "
                 "refusing");

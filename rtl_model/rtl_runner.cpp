@@ -3,6 +3,8 @@
 #include "rtl_model/rtl_runner.h"
 
 #include <algorithm>
+#include <memory>
+#include <type_traits>
 
 #include "hls/ldc_types.h"
 #include "host/flows/generate.h"
@@ -10,6 +12,7 @@
 #include "host/util/error.h"
 #include "rtl_model/rtl_core.h"
 #include "rtl_model/rtl_drivers.h"
+#include "rtl_model/rtl_tone.h"
 
 namespace ldc {
 namespace rtl {
@@ -96,9 +99,142 @@ std::uint64_t auto_bound(const std::vector<cv::Mat>& frames, const QuantizedLut&
   return static_cast<std::uint64_t>(2.0 * clocks / rate) + 100000u + 2u * opt.mesh_starve_clocks;
 }
 
-template <class Px, class Precision>
+/// No tone block behind the core.
+struct NoTone {};
+
+/// The tone block's m_axis as the ports a VideoSink reads.
+template <class Tone>
+struct ToneView {
+  using Tdata = typename Tone::OutTdata;
+  Tdata m_axis_video_tdata = 0;
+  std::uint8_t m_axis_video_tvalid = 0, m_axis_video_tready = 0, m_axis_video_tuser = 0,
+               m_axis_video_tlast = 0;
+};
+
+/// RtlTone behind the core, with its sink (the display) and the result registers per frame.
+template <class Tone>
+struct ToneChain {
+  Tone tone;
+  ToneView<Tone> view;
+  VideoSink<ToneView<Tone>> sink;
+  std::vector<ToneStatsRegisters> stats;
+  ToneChain(int w, int h, const ReadyPattern& ready) : sink(w, h, ready) {}
+
+  bool drained() const { return !tone.m_axis_tvalid; }
+  /// One clock of the core with the tone block in lockstep behind it.
+  template <class Core>
+  void step(Harness<Core>& hs) {
+    Core& core = hs.core;
+    hs.video.drive(core);
+    hs.lut.drive(core);
+    hs.mesh.drive(core);
+    sink.drive(view);
+    tone.m_axis_tready = view.m_axis_video_tready != 0;
+    core.m_axis_video_tready = tone.s_axis_tready ? 1 : 0;
+    hs.axil.drive(core);
+    const bool in_acc = core.s_axis_video_tvalid && core.s_axis_video_tready;
+    const bool lut_acc = core.s_axis_lut_tvalid && core.s_axis_lut_tready;
+    const bool mesh_acc = core.s_axis_mesh_tvalid && core.s_axis_mesh_tready;
+    tone.s_axis_tdata = static_cast<typename Tone::InTdata>(core.m_axis_video_tdata);
+    tone.s_axis_tvalid = core.m_axis_video_tvalid != 0;
+    tone.s_axis_tuser = core.m_axis_video_tuser != 0;
+    tone.s_axis_tlast = core.m_axis_video_tlast != 0;
+    tone.tap_valid = in_acc;
+    tone.tap_tdata = static_cast<typename Tone::InTdata>(core.s_axis_video_tdata);
+    tone.tap_tuser = core.s_axis_video_tuser != 0;
+    view.m_axis_video_tvalid = tone.m_axis_tvalid ? 1 : 0;
+    view.m_axis_video_tdata = tone.m_axis_tdata;
+    view.m_axis_video_tuser = tone.m_axis_tuser ? 1 : 0;
+    view.m_axis_video_tlast = tone.m_axis_tlast ? 1 : 0;
+    sink.capture(view);
+    hs.sink.capture(core);  // the corrected frame, before the curve
+    hs.axil.sample(core);
+    core.tick();
+    tone.tick();
+    tone.tbl_wr_en = false;
+    tone.commit = false;
+    hs.video.after_edge(in_acc);
+    hs.lut.after_edge(lut_acc);
+    hs.mesh.after_edge(mesh_acc);
+    hs.axil.after_edge();
+    if (tone.result_frames != stats.size()) {
+      ToneStatsRegisters r;
+      r.histogram = tone.result_histogram;
+      r.sum_luma10 = tone.result_sum_luma10;
+      r.min_luma10 = tone.result_min_luma10;
+      r.max_luma10 = tone.result_max_luma10;
+      r.contrast_sum10 = tone.result_contrast_sum10;
+      r.block_count = tone.result_block_count;
+      r.pixels = tone.result_pixels;
+      r.frames = tone.result_frames;
+      stats.push_back(r);
+    }
+  }
+  /// The output frame k as an image: CV_8U for 8-bit output, else CV_16U; BGR for RGB.
+  cv::Mat image(std::size_t k, int w, int h) const {
+    constexpr int kCh = Tone::PxOut::kChannels;
+    constexpr int kOut = Tone::PxOut::kBits;
+    cv::Mat img(h, w, CV_MAKETYPE(kOut == 8 ? CV_8U : CV_16U, kCh));
+    std::size_t i = 0;
+    for (int v = 0; v < h; ++v)
+      for (int u = 0; u < w; ++u, ++i) {
+        const std::uint32_t word = Tone::unpack_out(sink.frames()[k][i]);
+        for (int c = 0; c < kCh; ++c) {
+          const std::uint32_t sample = (word >> (c * kOut)) & ((1u << kOut) - 1u);
+          const int oc = kCh == 3 ? kFromBgr[c] : 0;  // the permutation is its own inverse
+          if (kOut == 8)
+            img.ptr<std::uint8_t>(v)[u * kCh + oc] = static_cast<std::uint8_t>(sample);
+          else
+            img.ptr<std::uint16_t>(v)[u * kCh + oc] = static_cast<std::uint16_t>(sample);
+        }
+      }
+    return img;
+  }
+};
+
+/// Runs the frames with the tone block in lockstep behind the core and collects the tone block's
+/// frames and registers. The table is written through its port and committed before the frames
+/// start: the swap then happens at frame 0's SOF (a commit after that SOF would wait a frame).
+template <class ToneT, class Core, class AddFrames>
+void run_with_tone(Harness<Core>& hs, const QuantizedLut& lut, int w, int h, std::uint64_t bound,
+                   const RtlRunOptions& opt, AddFrames add_frames, RtlRunResult& res) {
+  ToneChain<ToneT> chain(lut.width, lut.height, opt.out_ready);
+  ToneT& t = chain.tone;
+  t.width = lut.width;
+  t.height = lut.height;
+  t.tap_width = w;
+  t.tap_height = h;
+  t.bypass = opt.tone.bypass;
+  t.stats_tap = opt.tone.stats_tap_input;
+  // The table port, one entry per clock, then COMMIT: the swap happens at the first SOF.
+  for (std::size_t sel = 0; sel < opt.tone.tables.size(); ++sel)
+    for (std::size_t k = 0; k < opt.tone.tables[sel].size(); ++k) {
+      t.tbl_wr_en = true;
+      t.tbl_wr_sel = static_cast<int>(sel);
+      t.tbl_wr_addr = static_cast<int>(k);
+      t.tbl_wr_data = opt.tone.tables[sel][k];
+      chain.step(hs);
+    }
+  t.commit = true;
+  chain.step(hs);
+  add_frames();
+  auto done = [&]() {
+    return hs.video.done() && hs.core.idle() && !hs.axil.busy() && chain.drained();
+  };
+  const std::uint64_t stop = hs.core.cycle() + bound;
+  while (hs.core.cycle() < stop && !done()) chain.step(hs);
+  res.finished = done();
+  for (std::size_t i = 0; i < chain.sink.complete_frames(); ++i)
+    res.tone_frames.push_back(chain.image(i, lut.width, lut.height));
+  res.tone_stats = chain.stats;
+  res.tone_flags = chain.tone.flags;
+  res.framing_errors += chain.sink.framing_errors();
+}
+
+template <class Px, class Precision, class ToneT = NoTone>
 RtlRunResult run_typed(const std::vector<cv::Mat>& frames, const QuantizedLut& lut,
                        const CoreRegisters& regs, const RtlRunOptions& opt) {
+  constexpr bool kTone = !std::is_same<ToneT, NoTone>::value;
   using Core = RtlCore<Px, Precision>;
   const int w = frames[0].cols, h = frames[0].rows;
   const GeneratorConfig& gen = opt.generator;
@@ -132,18 +268,26 @@ RtlRunResult run_typed(const std::vector<cv::Mat>& frames, const QuantizedLut& l
   r.latency_rows = regs.latency_rows;
   r.border_word = PixelPack<Px>::splat(regs.border);
   hs.configure(r);
-  // The source starts once the core is configured and enabled.
-  for (const cv::Mat& f : frames) {
-    typename VideoSource<Core>::Frame sf;
-    sf.width = w;
-    sf.height = h;
-    sf.pixels = image_to_tdata<Px>(f);
-    hs.video.add_frame(std::move(sf));
-  }
+  // The source starts once the core is configured and enabled (and a tone block's table is
+  // written and committed).
+  auto add_frames = [&]() {
+    for (const cv::Mat& f : frames) {
+      typename VideoSource<Core>::Frame sf;
+      sf.width = w;
+      sf.height = h;
+      sf.pixels = image_to_tdata<Px>(f);
+      hs.video.add_frame(std::move(sf));
+    }
+  };
 
   RtlRunResult res;
   const std::uint64_t bound = opt.max_cycles ? opt.max_cycles : auto_bound(frames, lut, regs, opt);
-  res.finished = hs.run_until_idle(bound);
+  if constexpr (kTone) {
+    run_with_tone<ToneT>(hs, lut, w, h, bound, opt, add_frames, res);
+  } else {
+    add_frames();
+    res.finished = hs.run_until_idle(bound);
+  }
 
   std::uint8_t resp = 0;
   res.flags = hs.read_reg(kRegStatus, &resp);
@@ -158,7 +302,7 @@ RtlRunResult run_typed(const std::vector<cv::Mat>& frames, const QuantizedLut& l
   res.stats = hs.core.stats();
   res.cycles = hs.core.cycle();
   res.source_stall_cycles = hs.video.stall_cycles();
-  res.framing_errors = hs.sink.framing_errors();
+  res.framing_errors += hs.sink.framing_errors();
   res.lut_words_left = use_gen ? hs.mesh.words_left() : hs.lut.words_left();
   res.video_beats_left = static_cast<std::size_t>(hs.video.beats_left());
   const std::size_t complete = hs.sink.complete_frames();
@@ -168,18 +312,63 @@ RtlRunResult run_typed(const std::vector<cv::Mat>& frames, const QuantizedLut& l
   return res;
 }
 
+template <class Px, class Precision, int kOut>
+RtlRunResult run_tone_out(const std::vector<cv::Mat>& frames, const QuantizedLut& lut,
+                          const CoreRegisters& regs, const RtlRunOptions& opt) {
+  if (opt.tone.per_channel) {
+    if constexpr (Px::kChannels == 3)
+      return run_typed<Px, Precision, RtlTone<Px, kOut, true>>(frames, lut, regs, opt);
+    throw Error("tone block: per-channel tables need an RGB core", Error::kUsage);
+  }
+  return run_typed<Px, Precision, RtlTone<Px, kOut, false>>(frames, lut, regs, opt);
+}
+
+/// The core alone, or with the tone block of opt.tone behind it.
+template <class Px, class Precision>
+RtlRunResult run_chain(const std::vector<cv::Mat>& frames, const QuantizedLut& lut,
+                       const CoreRegisters& regs, const RtlRunOptions& opt) {
+  if (opt.tone.tables.empty()) return run_typed<Px, Precision>(frames, lut, regs, opt);
+  const std::size_t want_tables = opt.tone.per_channel ? 3u : 1u;
+  if (opt.tone.tables.size() != want_tables)
+    throw Error("tone block: " + std::to_string(want_tables) + " table(s) expected", Error::kUsage);
+  for (const std::vector<std::uint16_t>& t : opt.tone.tables) {
+    if (t.size() != (std::size_t{1} << Px::kBits))
+      throw Error("tone block: a table needs " + std::to_string(1 << Px::kBits) + " entries",
+                  Error::kUsage);
+    for (const std::uint16_t e : t)
+      if (e >> opt.tone.out_bits)
+        throw Error("tone block: an entry exceeds " + std::to_string(opt.tone.out_bits) + " bits",
+                    Error::kUsage);
+  }
+  switch (opt.tone.out_bits) {
+    case 8:
+      return run_tone_out<Px, Precision, 8>(frames, lut, regs, opt);
+    case 9:
+      return run_tone_out<Px, Precision, 9>(frames, lut, regs, opt);
+    case 10:
+      return run_tone_out<Px, Precision, 10>(frames, lut, regs, opt);
+    case 11:
+      return run_tone_out<Px, Precision, 11>(frames, lut, regs, opt);
+    case 12:
+      return run_tone_out<Px, Precision, 12>(frames, lut, regs, opt);
+    default:
+      throw Error("tone block: output bits " + std::to_string(opt.tone.out_bits) + " not in 8..12",
+                  Error::kUsage);
+  }
+}
+
 template <class Precision>
 RtlRunResult run_preset(const std::vector<cv::Mat>& frames, PixelKind kind, const QuantizedLut& lut,
                         const CoreRegisters& regs, const RtlRunOptions& opt) {
   switch (kind) {
     case PixelKind::kMono8:
-      return run_typed<PixelMono8, Precision>(frames, lut, regs, opt);
+      return run_chain<PixelMono8, Precision>(frames, lut, regs, opt);
     case PixelKind::kRgb8:
-      return run_typed<PixelRgb8, Precision>(frames, lut, regs, opt);
+      return run_chain<PixelRgb8, Precision>(frames, lut, regs, opt);
     case PixelKind::kMono10:
-      return run_typed<PixelMono10, Precision>(frames, lut, regs, opt);
+      return run_chain<PixelMono10, Precision>(frames, lut, regs, opt);
     case PixelKind::kMono12:
-      return run_typed<PixelMono12, Precision>(frames, lut, regs, opt);
+      return run_chain<PixelMono12, Precision>(frames, lut, regs, opt);
   }
   throw Error("unknown pixel format");
 }
@@ -302,6 +491,29 @@ HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const LoadedCore& core)
   rtl::RtlRunOptions opt;
   opt.generator = rtl::generator_config_of(core);
   return to_hls_run(rtl::run_rtl({src}, kind, core.lut, core.regs, opt), kind, core.lut);
+}
+
+PipelineRun run_rtl_pipeline(const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+  PipelineRun pr;
+  if (!core.tone) {
+    pr.core = run_rtl_model(src, kind, core);
+    return pr;
+  }
+  rtl::RtlRunOptions opt;
+  opt.generator = rtl::generator_config_of(core);
+  opt.tone.out_bits = core.tone->out_bits;
+  opt.tone.tables = {core.tone->table};
+  opt.tone.bypass = core.tone_bypass;
+  const rtl::RtlRunResult r = rtl::run_rtl({src}, kind, core.lut, core.regs, opt);
+  pr.core = to_hls_run(r, kind, core.lut);
+  if (r.tone_frames.empty() || r.tone_stats.empty())
+    throw Error("the cycle model's tone block did not finish the frame (internal error)");
+  ToneRun t;
+  t.image = r.tone_frames.front();
+  t.stats = r.tone_stats.front();
+  t.flags = r.tone_flags;
+  pr.tone = t;
+  return pr;
 }
 
 }  // namespace ldc

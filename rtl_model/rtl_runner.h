@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "host/flows/correct.h"
 #include "host/hw/lut.h"
 #include "host/sim/hls_model.h"
+#include "host/sim/tone_model.h"
 #include "rtl_model/rtl_config.h"
 #include "rtl_model/rtl_stats.h"
 #include "rtl_model/rtl_timing.h"
@@ -29,7 +31,22 @@ HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const QuantizedLut& lut
 /// streaming core.lut (see rtl::generator_config_of).
 HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const LoadedCore& core);
 
+/// The whole pipeline in the cycle model: a core without a tone stage is run_rtl_model; with one,
+/// rtl::RtlTone runs in lockstep behind RtlCore (its s_axis is the core's m_axis_video, the
+/// core's TREADY is the tone block's), its table written through the table port and committed
+/// before the frame (rtl::RtlRunOptions::tone).
+PipelineRun run_rtl_pipeline(const cv::Mat& src, PixelKind kind, const LoadedCore& core);
+
 namespace rtl {
+
+/// The tone block behind the core (empty tables: no tone block, the core's output is the sink's).
+struct ToneSetup {
+  int out_bits = 8;
+  bool per_channel = false;                        ///< RGB only: 3 tables, else 1
+  std::vector<std::vector<std::uint16_t>> tables;  ///< 2^bits entries each, written before frame 0
+  bool bypass = false;
+  bool stats_tap_input = false;  ///< statistics from the core's input instead of its output
+};
 
 /// A coordinate generator instead of the s_axis_lut stream.
 struct GeneratorConfig {
@@ -54,6 +71,7 @@ struct RtlRunOptions {
   std::uint64_t mesh_starve_from = 0;    ///< s_axis_mesh TVALID low for clocks
   std::uint64_t mesh_starve_clocks = 0;  ///< [from, from + clocks) of the run
   RtlParams params;
+  ToneSetup tone;                ///< the tone block behind the core (none by default)
   std::string vcd_path;          ///< "" = no trace
   std::uint64_t max_cycles = 0;  ///< 0 = a bound derived from the geometry and the patterns
 };
@@ -69,6 +87,10 @@ struct RtlRunResult {
   std::size_t framing_errors = 0;         ///< output framing errors seen by the sink
   std::size_t lut_words_left = 0;
   std::size_t video_beats_left = 0;
+  // With a tone block (RtlRunOptions::tone): `frames` are the core's output (before the curve).
+  std::vector<cv::Mat> tone_frames;            ///< the tone block's complete output frames
+  std::vector<ToneStatsRegisters> tone_stats;  ///< result registers after each frame
+  std::uint32_t tone_flags = 0;                ///< ToneStatusBit bits
 };
 
 /// Plays `frames` (each like run_hls_model's src, all the same size) through the model with the

@@ -59,6 +59,7 @@ ldc_test(rtl_model/test_rtl_generators ldc_rtl)
 ldc_test(rtl_model/test_rtl_model ldc_rtl)
 ldc_test(rtl_model/test_rtl_streams ldc_rtl)
 ldc_test(rtl_model/test_rtl_tone ldc_rtl)
+ldc_test(rtl_model/test_tone_pipeline ldc_rtl)
 ldc_test(cli/test_rtl_timing ldc_cli)
 ldc_test(host/util/test_chart ldc_util)
 ldc_test(host/util/test_enum_names ldc_util)
@@ -69,7 +70,7 @@ ldc_test(calib/test_target_renderer ldc_calib)
 target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
-foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone
+foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone tone_core
              correct_models correct_video dots_2560 bad_image_files bad_paths bad_values)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/cli/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}

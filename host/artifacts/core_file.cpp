@@ -102,6 +102,20 @@ RegisterMap register_map_of(const GeneratedCore& core, std::uint32_t border) {
                                 &core.mesh);
 }
 
+namespace {
+
+// The tone stage's table as the "tone" ROM in the core's formats (bin always).
+void write_tone_roms(const GeneratedCore& core, const std::string& out_dir, json& roms) {
+  if (!core.tone) return;
+  RomImage rom;
+  rom.bits = core.tone->out_bits;
+  rom.name = "ldc_tone_table";
+  for (const std::uint16_t v : core.tone->table) rom.words.push_back(v);
+  for (const json& e : write_rom_set(out_dir, "tone", rom, core.rom_formats)) roms.push_back(e);
+}
+
+}  // namespace
+
 void write_core(GeneratedCore& core, const std::string& out_dir) {
   make_directories(out_dir);
   if (core.mode == CoordMode::kLut) {
@@ -132,6 +146,7 @@ void write_core(GeneratedCore& core, const std::string& out_dir) {
     if (!extra.empty())
       for (const json& e : write_rom_set(out_dir, "lut", rom, extra))
         if (e.at("format") != "binary-le") core.config["roms"].push_back(e);
+    write_tone_roms(core, out_dir, core.config["roms"]);
     atomic_write_text((fs::path(out_dir) / "core.json").string(), core.config.dump(2) + "\n");
     return;
   }
@@ -173,6 +188,7 @@ void write_core(GeneratedCore& core, const std::string& out_dir) {
                       {"file", "regmap.h"},
                       {"format", "c-regmap"},
                       {"sha256", sha256_hex_string(map_header)}});
+  write_tone_roms(core, out_dir, roms);
   core.config["roms"] = roms;
   atomic_write_text((fs::path(out_dir) / "core.json").string(), core.config.dump(2) + "\n");
 }
@@ -249,6 +265,34 @@ void load_generator(LoadedCore& core, const json& c, const std::string& path, Pr
   }
 }
 
+// core.json "tone" and its table from tone.bin (verified); the table must fit the pixel format.
+CoreTone load_tone(const json& c, const std::string& path, std::optional<PixelKind> pixel) {
+  const json& t = c.at("tone");
+  CoreTone curve;
+  curve.method = t.at("method").get<std::string>();
+  curve.in_bits = t.at("in_bits").get<int>();
+  curve.out_bits = t.at("out_bits").get<int>();
+  if (!pixel || pixel_bits(*pixel) != curve.in_bits)
+    throw Error(path + ": the tone stage takes " + std::to_string(curve.in_bits) +
+                    "-bit samples but the core's pixel format is " +
+                    (pixel ? pixel_kind_name(*pixel) : std::string("not pinned")),
+                Error::kInput);
+  if (curve.out_bits < hw::kToneMinOutBits || curve.out_bits > hw::kToneMaxOutBits)
+    throw Error(path + ": tone output bits " + std::to_string(curve.out_bits) + " outside 8..12",
+                Error::kInput);
+  const RomImage rom = load_bin_rom(c, path, "tone", curve.out_bits);
+  if (rom.words.size() != (std::size_t{1} << curve.in_bits))
+    throw Error(path + ": tone.bin holds " + std::to_string(rom.words.size()) + " entries, a " +
+                    std::to_string(curve.in_bits) + "-bit table has " +
+                    std::to_string(1 << curve.in_bits),
+                Error::kInput);
+  for (const std::uint64_t w : rom.words) curve.table.push_back(static_cast<std::uint16_t>(w));
+  curve.cf = t.value("cho_cf", 0.0);
+  curve.min_level = t.value("cho_min_level", 0);
+  curve.max_level = t.value("cho_max_level", 0);
+  return curve;
+}
+
 }  // namespace
 
 LoadedCore load_core(const std::string& path) {
@@ -297,6 +341,10 @@ LoadedCore load_core(const std::string& path) {
     core.regs.border = c.at("border").get<std::uint32_t>();
     if (!c.at("pixel_format").is_null())
       core.pixel = pixel_kind_from_name(c.at("pixel_format").get<std::string>());
+    if (c.contains("tone")) {
+      core.tone = load_tone(c, path, core.pixel);
+      core.tone_bypass = c.at("tone").value("bypass", false);
+    }
     if (core.mode != CoordMode::kLut) {
       load_generator(core, c, path, preset);
       if (core.lut.width != ow || core.lut.height != oh)
@@ -309,7 +357,7 @@ LoadedCore load_core(const std::string& path) {
     const fs::path dir = fs::path(path).parent_path();
     const json* bin_rom = nullptr;
     for (const json& r : c.at("roms"))
-      if (r.at("format") == "binary-le") bin_rom = &r;
+      if (r.at("format") == "binary-le" && r.value("name", "lut") == "lut") bin_rom = &r;
     if (!bin_rom) throw Error(path + ": no binary LUT ROM listed under \"roms\"", Error::kInput);
     const std::string rom_path = (dir / bin_rom->at("file").get<std::string>()).string();
     const std::vector<std::uint8_t> bytes = read_file_bytes(rom_path);

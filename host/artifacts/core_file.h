@@ -24,6 +24,16 @@ namespace ldc {
 /// version 1 layout, and readers that predate the generator modes reject their "mode" clearly.
 constexpr int kCoreFileVersion = 1;
 
+/// The tone stage of a core (core.json "tone" + the "tone" ROM): the fields of ToneCurve
+/// (host/analysis/niq.h; this layer does not see it), one table shared by every channel.
+struct CoreTone {
+  std::string method;  ///< "cho", "gamma:G", "srgb", "bt709"
+  int in_bits = 8, out_bits = 8;
+  std::vector<std::uint16_t> table;  ///< 2^in_bits entries of out_bits
+  double cf = 0.0;                   ///< Cho only: the compression factor
+  int min_level = 0, max_level = 0;  ///< Cho only: the histogram's Min and Max
+};
+
 /// A generated core, in memory.
 struct GeneratedCore {
   nlohmann::json config;  ///< core.json contents (ROM hashes filled by write_core)
@@ -38,6 +48,9 @@ struct GeneratedCore {
   MeshParams mesh;      ///< mesh
   FitReport fit;
   std::vector<std::string> rom_formats;
+  /// The tone stage behind the core (`--tone`): one table shared by every channel, written as
+  /// the "tone" ROM (tone.{mem,coe,mif,h,bin}); core.json "tone" describes it.
+  std::optional<CoreTone> tone;
 };
 
 /// Every ROM image format: mem ($readmemh), coe, mif, h (C header), bin (little-endian words).
@@ -53,7 +66,8 @@ RegisterMap register_map_of(const GeneratedCore& core, std::uint32_t border);
 /// Writes the ROM files and core.json, each atomically, core.json last with the SHA-256 of every
 /// file. lut: DIR/lut.mem ($readmemh) and DIR/lut.bin (little-endian words), plus lut.coe/.mif/.h
 /// when asked for. poly/radial/mesh: regs.{mem,coe,mif,h,bin} (the register words in map order),
-/// table.* (radial) or mesh.* (mesh), regmap.json and regmap.h.
+/// table.* (radial) or mesh.* (mesh), regmap.json and regmap.h. A core with a tone stage adds
+/// tone.* (its ROM formats; bin always).
 void write_core(GeneratedCore& core, const std::string& out_dir);
 
 /// A core read back from core.json, ROMs verified against their SHA-256. For a generator mode
@@ -69,6 +83,9 @@ struct LoadedCore {
   GenFormat gen_format;
   RadialParams radial;  ///< poly, radial
   MeshParams mesh;      ///< mesh
+  /// The tone stage's curve (core.json "tone", table from tone.bin, SHA-256 checked), if any.
+  std::optional<CoreTone> tone;
+  bool tone_bypass = false;  ///< core.json "tone"."bypass": the curve loaded but not applied
 };
 LoadedCore load_core(const std::string& core_json_path);
 

@@ -15,6 +15,7 @@
 
 #include "hls/ldc_config.h"
 #include "host/analysis/reference.h"
+#include "host/flows/tone_rom.h"
 #include "host/sim/fast_engine.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
@@ -72,6 +73,55 @@ cv::Mat image_for_format(const cv::Mat& img, PixelKind kind, const std::string& 
                   (img.depth() == CV_8U ? "8" : "16") + "-bit) cannot feed pixel format " +
                   pixel_kind_name(kind),
               Error::kInput);
+}
+
+ToneRun fast_tone_stage(const cv::Mat& corrected, const CoreTone& tone, bool bypass) {
+  const ToneCurve curve = tone_curve_of(tone);
+  ToneRun t;
+  if (bypass) {
+    ToneCurve aligned = curve;
+    for (std::size_t k = 0; k < aligned.table.size(); ++k)
+      aligned.table[k] = static_cast<std::uint16_t>(curve.out_bits >= curve.in_bits
+                                                        ? k << (curve.out_bits - curve.in_bits)
+                                                        : k >> (curve.in_bits - curve.out_bits));
+    t.image = apply_tone_curve(corrected, aligned);
+  } else {
+    t.image = apply_tone_curve(corrected, curve);
+  }
+  const LumaStats s = luma_stats(corrected, curve.in_bits);
+  t.stats.histogram = s.histogram;
+  t.stats.sum_luma10 = s.sum_luma10;
+  t.stats.min_luma10 = s.min_luma10;
+  t.stats.max_luma10 = s.max_luma10;
+  t.stats.contrast_sum10 = s.block_contrast_sum10;
+  t.stats.block_count = s.block_count;
+  t.stats.pixels = s.pixels;
+  t.stats.frames = 1;
+  return t;
+}
+
+LumaStats luma_stats_of(const ToneStatsRegisters& r, int bits) {
+  LumaStats s;
+  s.bits = bits;
+  s.pixels = r.pixels;
+  s.histogram = r.histogram;
+  s.sum_luma10 = r.sum_luma10;
+  s.min_luma10 = r.min_luma10;
+  s.max_luma10 = r.max_luma10;
+  s.block_contrast_sum10 = r.contrast_sum10;
+  s.block_count = r.block_count;
+  return s;
+}
+
+PipelineRun run_hls_pipeline(const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+  PipelineRun r;
+  r.core = run_hls_model(src, kind, core.lut, core.regs);
+  if (!core.tone) return r;
+  HlsToneModel tone(kind, core.tone->out_bits, false);
+  tone.write_table(0, core.tone->table);
+  tone.commit();
+  r.tone = tone.run_frame(r.core.image, core.tone_bypass);
+  return r;
 }
 
 bool is_video_path(const std::string& path) {
@@ -140,11 +190,18 @@ class FrameRunner {
                                              core.regs, fo);
     }
   }
-  HlsRun run(const cv::Mat& img) const {
-    if (opt_.runner) return opt_.runner(img, kind_, core_);
-    HlsRun r;
-    r.image = engine_->run(img);
-    r.status = engine_->status();
+  PipelineRun run(const cv::Mat& img) const {
+    if (opt_.runner) {
+      PipelineRun r = opt_.runner(img, kind_, core_);
+      if (core_.tone && !r.tone)
+        throw Error("internal: the " + opt_.model_name + " runner did not run the tone stage",
+                    Error::kHardware);
+      return r;
+    }
+    PipelineRun r;
+    r.core.image = engine_->run(img);
+    r.core.status = engine_->status();
+    if (core_.tone) r.tone = fast_tone_stage(r.core.image, *core_.tone, core_.tone_bypass);
     return r;
   }
 
@@ -206,6 +263,49 @@ json base_report(const CorrectOptions& opt, const LoadedCore& core, PixelKind ki
 
 const std::uint32_t kBenign = hw::kStatusOutside | hw::kStatusPartialBorder;
 
+json tone_json(const CoreTone& t) {
+  json j{{"method", t.method}, {"in_bits", t.in_bits}, {"out_bits", t.out_bits}, {"tables", 1}};
+  if (t.method == "cho") {
+    j["cho_cf"] = t.cf;
+    j["cho_min_level"] = t.min_level;
+    j["cho_max_level"] = t.max_level;
+  }
+  return j;
+}
+
+json niq_json(const LumaStats& s) {
+  json j{{"nld", nld(s)}, {"ncd_global", ncd(s, 0)}};
+  for (const int b : kNiqBlockSizes) j["ncd_" + std::to_string(b)] = ncd(s, b);
+  return j;
+}
+
+json stats_json(const ToneStatsRegisters& r) {
+  json blocks = json::array();
+  for (std::size_t i = 0; i < kNiqBlockSizes.size(); ++i)
+    blocks.push_back({{"size", kNiqBlockSizes[i]},
+                      {"contrast_sum10", r.contrast_sum10[i]},
+                      {"count", r.block_count[i]}});
+  return json{{"pixels", r.pixels},         {"frames", r.frames},
+              {"sum_luma10", r.sum_luma10}, {"min_luma10", r.min_luma10},
+              {"max_luma10", r.max_luma10}, {"blocks", blocks},
+              {"histogram", r.histogram}};
+}
+
+// "  tone: cho 12 -> 8 bits (Cf 2.1), NLD 0.21 -> 0.45 (statistics registers / output)"
+std::string tone_line(const CoreTone& t, const ToneStatsRegisters* regs,
+                      const LumaStats* after = nullptr) {
+  char buf[200];
+  int n = std::snprintf(buf, sizeof buf, "  tone: %s %d -> %d bits", t.method.c_str(), t.in_bits,
+                        t.out_bits);
+  if (t.method == "cho" && n > 0 && n < static_cast<int>(sizeof buf))
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), " (Cf %.1f)", t.cf);
+  if (regs && after && n > 0 && n < static_cast<int>(sizeof buf))
+    std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
+                  ", NLD %.4f -> %.4f, NCD 8 %.4f -> %.4f", nld(luma_stats_of(*regs, t.in_bits)),
+                  nld(*after), ncd(luma_stats_of(*regs, t.in_bits), 8), ncd(*after, 8));
+  return std::string(buf) + "\n";
+}
+
 int fourcc_for(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".mp4" || ext == ".m4v" || ext == ".mov" || ext == ".MP4" || ext == ".MOV")
@@ -241,7 +341,7 @@ CorrectResult correct_video(const CorrectOptions& opt, const LoadedCore& core) {
   const int max_value = (1 << pixel_bits(kind)) - 1;
   PixelErrorStats seq;
   CoreStatusHost last;
-  std::uint32_t any_flags = 0;
+  std::uint32_t any_flags = 0, tone_flags = 0;
   int frames = 0;
   double model_seconds = 0;
   const auto t_start = std::chrono::steady_clock::now();
@@ -251,15 +351,17 @@ CorrectResult correct_video(const CorrectOptions& opt, const LoadedCore& core) {
       const std::string origin = opt.input + " frame " + std::to_string(frames);
       const cv::Mat img = frame_for_core(frame, core, kind, origin);
       const auto t0 = std::chrono::steady_clock::now();
-      const HlsRun run = runner.run(img);
+      const PipelineRun pr = runner.run(img);
+      const HlsRun& run = pr.core;
       model_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       check_accounting(run);
+      if (pr.tone) tone_flags |= pr.tone->flags;
       const cv::Mat ref = reference_remap(img, exact, static_cast<double>(core.regs.border));
       accumulate(seq, pixel_error_stats(run.image, ref, max_value));
       last = run.status;
       any_flags |= run.status.flags;
       if (writer) {
-        cv::Mat out = run.image;
+        cv::Mat out = pr.tone ? pr.tone->image : run.image;
         if (out.channels() == 1) cv::cvtColor(out, out, cv::COLOR_GRAY2BGR);
         writer->write(out);
       }
@@ -302,6 +404,10 @@ CorrectResult correct_video(const CorrectOptions& opt, const LoadedCore& core) {
   res.report["status_flags_any_frame"] = any_flags;
   res.report["pixel_error_vs_f64"] = to_json(seq);
   res.report["coord_error_px"] = to_json(coord);
+  if (core.tone) {
+    res.report["tone"] = tone_json(*core.tone);
+    res.report["tone"]["status_flags_any_frame"] = tone_flags;
+  }
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "ldc correct (%s model): video, %d frames %dx%d %s, precision %s, status %s\n"
@@ -314,6 +420,7 @@ CorrectResult correct_video(const CorrectOptions& opt, const LoadedCore& core) {
                 fps, model_seconds, wall, seq.max_abs, seq.mean_abs,
                 100.0 * seq.frac_not_correctly_rounded);
   res.summary = std::string(buf) + memory_line(core);
+  if (core.tone) res.summary += tone_line(*core.tone, nullptr);
   if (!opt.report.empty()) atomic_write_text(opt.report, res.report.dump(2) + "\n");
   return res;
 }
@@ -329,7 +436,8 @@ CorrectResult correct_image(const CorrectOptions& opt) {
   check_border(opt, core, kind);
   const int max_value = (1 << pixel_bits(kind)) - 1;
 
-  const HlsRun run = FrameRunner(opt, core, kind).run(img);
+  const PipelineRun pr = FrameRunner(opt, core, kind).run(img);
+  const HlsRun& run = pr.core;
   check_accounting(run);
 
   const DenseMap exact = exact_map_of(core);
@@ -339,8 +447,8 @@ CorrectResult correct_image(const CorrectOptions& opt) {
       coord_error_stats_in_source(exact, lut_to_map(core.lut), core.src_width, core.src_height);
 
   CorrectResult res;
-  res.image = run.image;
-  res.hardware_error = (run.status.flags & ~kBenign) != 0;
+  res.image = pr.tone ? pr.tone->image : run.image;
+  res.hardware_error = (run.status.flags & ~kBenign) != 0 || (pr.tone && pr.tone->flags != 0);
   res.status_names = status_flag_names(run.status.flags);
   res.report = base_report(opt, core, kind);
   res.report["status"] = to_json(run.status);
@@ -357,7 +465,20 @@ CorrectResult correct_image(const CorrectOptions& opt) {
       core.config.at("precision").get<std::string>().c_str(), res.status_names.c_str(), px.max_abs,
       px.mean_abs, 100.0 * px.frac_not_correctly_rounded, coord.max, coord.mean);
   res.summary = std::string(buf) + memory_line(core);
-  if (!opt.output.empty()) write_image(opt.output, run.image);
+  if (pr.tone) {
+    const LumaStats before = luma_stats_of(pr.tone->stats, core.tone->in_bits);
+    const LumaStats after = luma_stats(pr.tone->image, core.tone->out_bits);
+    json t = tone_json(*core.tone);
+    t["status_flags"] = pr.tone->flags;
+    t["statistics_registers"] = stats_json(pr.tone->stats);
+    t["niq_before"] = niq_json(before);
+    t["niq_after"] = niq_json(after);
+    res.report["tone"] = t;
+    res.tone_stats = pr.tone->stats;
+    res.summary += tone_line(*core.tone, &pr.tone->stats, &after);
+    if (pr.tone->flags != 0) res.status_names += " tone_write_while_pending";
+  }
+  if (!opt.output.empty()) write_image(opt.output, res.image);
   if (!opt.report.empty()) atomic_write_text(opt.report, res.report.dump(2) + "\n");
   return res;
 }

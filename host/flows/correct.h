@@ -5,13 +5,36 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 
+#include "host/analysis/niq.h"
 #include "host/flows/generate.h"
 #include "host/lens/error_stats.h"
 #include "host/sim/hls_model.h"
+#include "host/sim/tone_model.h"
 
 namespace ldc {
+
+/// One frame through the core and, for a core with a tone stage (core.json "tone"), through the
+/// stage behind it.
+struct PipelineRun {
+  HlsRun core;                  ///< the corrected frame, before the tone curve
+  std::optional<ToneRun> tone;  ///< the tone stage's output frame and statistics registers
+};
+using PipelineRunner = std::function<PipelineRun(const cv::Mat&, PixelKind, const LoadedCore&)>;
+
+/// The HLS C simulation of the whole pipeline: run_hls_model, then (tone core) HlsToneModel with
+/// the core's table written and committed before the frame.
+PipelineRun run_hls_pipeline(const cv::Mat& src, PixelKind kind, const LoadedCore& core);
+
+/// The fast model of the tone stage: the table looked up per sample (every channel) and the
+/// statistics registers from the host's direct scan (luma_stats), frames = 1.
+/// bypass: the samples MSB-aligned to the output width instead of the table.
+ToneRun fast_tone_stage(const cv::Mat& corrected, const CoreTone& tone, bool bypass = false);
+
+/// The statistics registers as LumaStats (for nld / ncd) of `bits`-bit samples.
+LumaStats luma_stats_of(const ToneStatsRegisters& r, int bits);
 
 struct CorrectOptions {
   std::string config;  ///< core.json
@@ -22,7 +45,9 @@ struct CorrectOptions {
   /// CLI passes run_hls_model for `--model hls` and run_rtl_model for `--model rtl` (ldc_host
   /// cannot link rtl_model/, which is built on top of it). It gets the whole loaded core, so a
   /// poly/radial/mesh core can run its own generator.
-  std::function<HlsRun(const cv::Mat&, PixelKind, const LoadedCore&)> runner;
+  /// A tone core's runner also runs the tone stage (run_hls_pipeline; run_rtl_pipeline keeps the
+  /// cycle-level tone block in lockstep behind the core); the fast engine uses fast_tone_stage.
+  PipelineRunner runner;
   std::string model_name = "fast";  ///< recorded in the report
   int threads = 0;                  ///< fast engine row bands; 0 = every hardware thread
   bool progress = false;            ///< video: a progress bar on stderr (the CLI: stderr is a TTY)
@@ -32,10 +57,11 @@ struct CorrectOptions {
 bool is_video_path(const std::string& path);
 
 struct CorrectResult {
-  cv::Mat image;
+  cv::Mat image;  ///< the core's output, or the tone stage's for a tone core
   nlohmann::json report;
   std::string summary;          ///< a few lines for the terminal
   bool hardware_error = false;  ///< status flags beyond outside/partial_border were raised
+  std::optional<ToneStatsRegisters> tone_stats;  ///< tone core, image: the statistics registers
   std::string status_names;
 };
 

@@ -9,6 +9,7 @@
 #include "host/fit/fit_mesh.h"
 #include "host/fit/fit_poly.h"
 #include "host/fit/fit_radial.h"
+#include "host/flows/tone_rom.h"
 #include "host/hw/regmap.h"
 #include "host/lens/external_map.h"
 #include "host/lens/lens_io.h"
@@ -266,6 +267,64 @@ MapSource prepare_map_source(const GenerateRequest& req) {
   return ms;
 }
 
+namespace {
+
+// core.json "tone" and the curve of a core with a tone stage (--tone).
+void add_tone_stage(GeneratedCore& core, const GenerateRequest& req) {
+  if (!req.pixel)
+    throw Error("--tone needs --pixel: the tone table is built for the core's sample width",
+                Error::kUsage);
+  core.tone =
+      core_tone_of(tone_curve_from_spec(*req.tone, pixel_bits(*req.pixel), req.tone_out_bits));
+  const CoreTone& t = *core.tone;
+  const int entries = 1 << t.in_bits;
+  json tone{
+      {"method", t.method},
+      // A file is named without its directory: a core's bytes do not depend on where the
+      // tone file was (golden vectors regenerate byte-identically anywhere).
+      {"spec", is_tone_method(*req.tone) ? *req.tone : fs::path(*req.tone).filename().string()},
+      {"in_bits", t.in_bits},
+      {"out_bits", t.out_bits},
+      {"tables", 1},
+      {"entries", entries},
+      {"bypass", req.tone_bypass},
+      {"stats_tap", "corrected"},
+      {"output_pixel_format",
+       std::string(pixel_channels(*req.pixel) == 3 ? "rgb" : "mono") + std::to_string(t.out_bits)}};
+  if (t.method == "cho") {
+    tone["cho_cf"] = t.cf;
+    tone["cho_min_level"] = t.min_level;
+    tone["cho_max_level"] = t.max_level;
+  }
+  // The tone block's own AXI4-Lite slave (docs/tone.md): what the host programs before COMMIT.
+  tone["registers"] = json::array(
+      {json{{"name", "TONE_CONTROL"},
+            {"offset", kToneRegControl},
+            {"width", 2},
+            {"value", req.tone_bypass ? 1 : 0},
+            {"description", "bit 0 bypass (sampled at SOF), bit 1 statistics tap (0 corrected)"}},
+       json{{"name", "TONE_COMMIT"},
+            {"offset", kToneRegCommit},
+            {"width", 1},
+            {"value", 1},
+            {"description", "write 1 after the table: swap at the next SOF"}},
+       json{{"name", "TONE_STATUS"},
+            {"offset", kToneRegStatus},
+            {"width", 1},
+            {"value", 0},
+            {"description", "bit 0 a table write was refused (COMMIT pending), sticky"}}});
+  tone["memories"] = json::array({json{{"name", "TONE_TABLE"},
+                                       {"offset", kToneRegTableBase},
+                                       {"depth", entries},
+                                       {"width", t.out_bits},
+                                       {"qformat", "UQ" + std::to_string(t.out_bits) + ".0"},
+                                       {"rom", "tone"},
+                                       {"description", "shadow table, one word per 4 bytes"}}});
+  core.config["tone"] = tone;
+}
+
+}  // namespace
+
 GeneratedCore build_core(const GenerateRequest& req) {
   GeneratedCore core;
   MapSource ms = prepare_map_source(req);
@@ -355,6 +414,7 @@ GeneratedCore build_core(const GenerateRequest& req) {
     core.config["capacity_needed"] = json{{"max_width", needed.max_width},
                                           {"max_height", needed.max_height},
                                           {"max_line_rows", needed.max_line_rows}};
+  if (req.tone) add_tone_stage(core, req);
   if (req.mode == CoordMode::kLut) return core;
 
   // Generator modes: the fitted registers, the fit's report and the cost estimate.

@@ -47,6 +47,11 @@ struct GenerateRequest {
   /// ROM image formats of the coordinate data (mem, coe, mif, h, bin; bin is always written).
   /// Unset: default_rom_formats().
   std::optional<std::vector<std::string>> rom_formats;
+  /// --tone METHOD|FILE: a tone stage behind the core (tone_curve_from_spec, flows/tone_rom.h);
+  /// needs a pinned pixel format. --tone-out-bits: its output width (unset: the spec's default).
+  std::optional<std::string> tone;
+  std::optional<int> tone_out_bits;
+  bool tone_bypass = false;  ///< --tone-bypass: the stage programmed but bypassed (tone off)
 };
 
 /// Reads the generator fields of a GenerateRequest from JSON (a vector recipe case or similar):

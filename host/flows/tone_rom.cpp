@@ -3,9 +3,11 @@
 #include "host/flows/tone_rom.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "hls/ldc_config.h"
 #include "host/artifacts/rom_files.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
@@ -161,6 +163,130 @@ ToneRomResult write_tone_rom(const ToneRomRequest& req) {
   atomic_write_text(dir + "manifest.json", manifest.dump(2) + "\n");
   res.files.push_back(dir + "manifest.json");
   return res;
+}
+
+namespace {
+
+// The curve of an `ldc tone` manifest: its tone.bin, checked against the manifest's SHA-256.
+ToneCurve curve_from_manifest(const json& m, const std::string& path, int in_bits,
+                              std::optional<int> out_bits) {
+  ToneCurve c;
+  c.method = m.at("method").get<std::string>();
+  c.in_bits = m.at("in_bits").get<int>();
+  c.out_bits = m.at("out_bits").get<int>();
+  if (m.at("version").get<int>() != 1)
+    throw Error(path + ": unsupported tone ROM version " + m.at("version").dump());
+  if (c.in_bits != in_bits)
+    throw Error(path + ": the curve takes " + std::to_string(c.in_bits) +
+                "-bit samples, the core's pixel format has " + std::to_string(in_bits));
+  if (out_bits && *out_bits != c.out_bits)
+    throw Error(path + ": the curve gives " + std::to_string(c.out_bits) +
+                "-bit samples, --tone-out-bits asks for " + std::to_string(*out_bits));
+  if (c.out_bits < hw::kToneMinOutBits || c.out_bits > hw::kToneMaxOutBits)
+    throw Error(path + ": output bits " + std::to_string(c.out_bits) + " outside 8..12");
+  std::string sha;
+  for (const json& f : m.at("files"))
+    if (f.at("name") == "tone.bin") sha = f.at("sha256").get<std::string>();
+  if (sha.empty()) throw Error(path + ": the manifest lists no tone.bin");
+  const std::string bin = (std::filesystem::path(path).parent_path() / "tone.bin").string();
+  const std::vector<std::uint8_t> bytes = read_file_bytes(bin);
+  if (sha256_hex(bytes) != sha)
+    throw Error(bin + ": SHA-256 does not match " + path + ": the ROM was modified");
+  RomImage rom;
+  try {
+    rom = rom_from_bin(bytes, c.out_bits);
+  } catch (const Error& e) {
+    throw Error(bin + ": " + e.what());
+  }
+  if (rom.words.size() != (std::size_t{1} << c.in_bits))
+    throw Error(bin + ": " + std::to_string(rom.words.size()) + " entries, a " +
+                std::to_string(c.in_bits) + "-bit curve has " + std::to_string(1 << c.in_bits));
+  for (const std::uint64_t w : rom.words) {
+    if (w >> c.out_bits)
+      throw Error(bin + ": an entry exceeds " + std::to_string(c.out_bits) + " bits");
+    c.table.push_back(static_cast<std::uint16_t>(w));
+  }
+  c.cf = m.value("cho_cf", 0.0);
+  c.min_level = m.value("cho_min_level", 0);
+  c.max_level = m.value("cho_max_level", 0);
+  return c;
+}
+
+}  // namespace
+
+CoreTone core_tone_of(const ToneCurve& c) {
+  CoreTone t;
+  t.method = c.method;
+  t.in_bits = c.in_bits;
+  t.out_bits = c.out_bits;
+  t.table = c.table;
+  t.cf = c.cf;
+  t.min_level = c.min_level;
+  t.max_level = c.max_level;
+  return t;
+}
+
+ToneCurve tone_curve_of(const CoreTone& t) {
+  ToneCurve c;
+  c.method = t.method;
+  c.in_bits = t.in_bits;
+  c.out_bits = t.out_bits;
+  c.table = t.table;
+  c.cf = t.cf;
+  c.min_level = t.min_level;
+  c.max_level = t.max_level;
+  return c;
+}
+
+bool is_tone_method(const std::string& spec) {
+  return spec == "srgb" || spec == "bt709" || spec.rfind("gamma:", 0) == 0;
+}
+
+ToneCurve tone_curve_from_spec(const std::string& spec, int in_bits, std::optional<int> out_bits) {
+  if (in_bits != 8 && in_bits != 10 && in_bits != 12)
+    throw Error("--tone: the core's samples have " + std::to_string(in_bits) +
+                    " bits; the tone stage takes 8, 10 or 12",
+                Error::kUsage);
+  if (out_bits && (*out_bits < hw::kToneMinOutBits || *out_bits > hw::kToneMaxOutBits))
+    throw Error("--tone-out-bits " + std::to_string(*out_bits) + " is outside 8..12",
+                Error::kUsage);
+  if (is_tone_method(spec)) return standard_tone_curve(spec, in_bits, out_bits.value_or(8));
+  if (spec == "cho")
+    throw Error(
+        "--tone cho needs a frame's statistics: give the stats.json that `ldc tone --image` "
+        "writes",
+        Error::kUsage);
+  namespace fs = std::filesystem;
+  fs::path p(spec);
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) p /= "manifest.json";
+  if (!fs::exists(p, ec))
+    throw Error(p.string() + ": no such file (and not a tone method: gamma:G, srgb, bt709)",
+                Error::kInput);
+  const std::string path = p.string();
+  const std::string text = read_file_text(path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw Error(path + ": not valid JSON: " + e.what());
+  }
+  try {
+    const std::string format = j.is_object() ? j.value("format", "") : "";
+    if (format == "ldc-tone-rom") return curve_from_manifest(j, path, in_bits, out_bits);
+    if (format == "ldc-tone-stats") {
+      const LumaStats s = luma_stats_from_json(text, path);
+      if (s.bits != in_bits)
+        throw Error(path + ": statistics of " + std::to_string(s.bits) +
+                    "-bit samples, the core's pixel format has " + std::to_string(in_bits));
+      return cho_tone_curve(s.histogram, in_bits, out_bits.value_or(8));
+    }
+  } catch (const json::exception& e) {
+    throw Error(path + ": malformed tone file: " + e.what());
+  }
+  throw Error(path +
+              ": neither a tone ROM manifest (ldc-tone-rom) nor a statistics file "
+              "(ldc-tone-stats)");
 }
 
 }  // namespace ldc

@@ -3,12 +3,21 @@
 // curve) written as a ROM in every format, with a plot, the statistics and NIQ before/after.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "host/analysis/niq.h"
+#include "host/artifacts/core_file.h"
 
 namespace ldc {
+
+/// The tone block's AXI4-Lite registers (its own slave behind the core; 0x00..0x0f ap_ctrl) and
+/// the shadow table, one entry per 4 bytes from kToneRegTableBase (table t at + t·4·2^in_bits).
+constexpr unsigned kToneRegControl = 0x10;  ///< bit 0 bypass, bit 1 statistics tap
+constexpr unsigned kToneRegCommit = 0x14;   ///< write 1: swap the tables at the next SOF
+constexpr unsigned kToneRegStatus = 0x18;   ///< bit 0 kToneWriteWhilePending (sticky)
+constexpr unsigned kToneRegTableBase = 0x1000;
 
 struct ToneRomRequest {
   std::string image;       ///< image to measure (one of image / stats_json for cho)
@@ -29,6 +38,19 @@ struct ToneRomResult {
 std::string luma_stats_to_json(const LumaStats& s);
 /// ldc::Error (kInput) naming `path` on a bad format, version or histogram size.
 LumaStats luma_stats_from_json(const std::string& text, const std::string& path);
+
+/// The curve of `ldc generate --tone SPEC` for a core of `in_bits`-bit samples. SPEC is a method
+/// (gamma:G, srgb, bt709) or a file: a statistics file (ldc-tone-stats: Cho's operator on its
+/// histogram), the manifest.json of `ldc tone` (ldc-tone-rom: its tone.bin, SHA-256 checked), or
+/// the directory holding that manifest. out_bits unset: the ROM's width for a manifest, else 8.
+/// ldc::Error: kUsage for a bad method or width, kInput naming the file for a bad file or a
+/// curve built for other widths.
+/// A core's tone stage <-> the curve (the same fields).
+CoreTone core_tone_of(const ToneCurve& c);
+ToneCurve tone_curve_of(const CoreTone& t);
+
+bool is_tone_method(const std::string& spec);  ///< gamma:G, srgb, bt709 (not a file)
+ToneCurve tone_curve_from_spec(const std::string& spec, int in_bits, std::optional<int> out_bits);
 
 /// Writes tone.{mem,coe,mif,h,bin}, tone_curve.png, niq.json (image only), stats.json (image
 /// only) and manifest.json (SHA-256 of each) into out_dir. ldc::Error on bad input.

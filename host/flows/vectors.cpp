@@ -12,6 +12,7 @@
 #include "host/analysis/reference.h"
 #include "host/flows/correct.h"
 #include "host/flows/generate.h"
+#include "host/flows/tone_rom.h"
 #include "host/lens/lens_io.h"
 #include "host/util/error.h"
 #include "host/util/file_util.h"
@@ -129,6 +130,16 @@ cv::Mat frame_from_hex(const std::string& text, int width, int height,
   return img;
 }
 
+std::string vector_output_pixel(PixelKind kind, int out_bits, const std::string& origin) {
+  if (pixel_channels(kind) == 3 && out_bits == 8) return "rgb8";
+  if (pixel_channels(kind) == 1 && (out_bits == 8 || out_bits == 10 || out_bits == 12))
+    return "mono" + std::to_string(out_bits);
+  throw Error(origin + ": a tone output of " + std::to_string(out_bits) + "-bit " +
+                  (pixel_channels(kind) == 3 ? "RGB" : "mono") +
+                  " samples has no vector pixel format (mono8/10/12, rgb8)",
+              Error::kInput);
+}
+
 std::vector<std::string> generate_vectors(const std::string& recipe_path,
                                           const std::string& out_dir) {
   json recipe;
@@ -174,6 +185,21 @@ std::vector<std::string> generate_vectors(const std::string& recipe_path,
         req.geometry.height = c.at("out_size").at(1).get<int>();
       }
       apply_generate_options(c, req);  // mode, mesh spacing, ... (flows/generate.h)
+      // A tone stage behind the core: "tone" is a method, or "cho" for Cho's operator on the
+      // statistics of the case's own input (written as tone_stats.json, the --tone file).
+      if (c.contains("tone")) {
+        std::string spec = c.at("tone").get<std::string>();
+        if (spec == "cho") {
+          const json& size = c.at("lens").at("image_size");
+          const cv::Mat in = vector_test_image(size.at(0).get<int>(), size.at(1).get<int>(), type,
+                                               bits, c.at("image_seed").get<std::uint32_t>());
+          spec = (fs::path(dir) / "tone_stats.json").string();
+          atomic_write_text(spec, luma_stats_to_json(luma_stats(in, bits)));
+        }
+        req.tone = spec;
+        if (c.contains("tone_out_bits")) req.tone_out_bits = c.at("tone_out_bits").get<int>();
+        req.tone_bypass = c.value("tone_bypass", false);
+      }
       // A lut case ships the two ROM images a testbench reads ($readmemh text, raw words)
       // unless its recipe names others: the LUT is the largest file of a vector.
       if (!req.rom_formats && req.mode == CoordMode::kLut)
@@ -192,13 +218,24 @@ std::vector<std::string> generate_vectors(const std::string& recipe_path,
       // The expected outputs are the HLS C simulation's (the fast engine is proven against it).
       opt.model_name = "hls";
       opt.runner = [](const cv::Mat& frame_in, PixelKind run_kind, const LoadedCore& loaded) {
-        return run_hls_model(frame_in, run_kind, loaded.lut, loaded.regs);
+        return run_hls_pipeline(frame_in, run_kind, loaded);
       };
       const CorrectResult res = correct_image(opt);
       if (res.hardware_error)
         throw Error(recipe_path + " case " + name + ": the core raised " + res.status_names,
                     Error::kHardware);
-      atomic_write_text((fs::path(dir) / "expected.hex").string(), frame_to_hex(res.image, pixel));
+      // A tone core's expected output is the tone stage's (its own pixel format) and its
+      // statistics registers (expected_stats.json, the ldc-tone-stats format).
+      const std::string out_pixel =
+          core.tone ? vector_output_pixel(kind, core.tone->out_bits, recipe_path + " case " + name)
+                    : pixel;
+      atomic_write_text((fs::path(dir) / "expected.hex").string(),
+                        frame_to_hex(res.image, out_pixel));
+      if (core.tone) {
+        if (!res.tone_stats) throw Error("internal: no tone statistics", Error::kHardware);
+        atomic_write_text((fs::path(dir) / "expected_stats.json").string(),
+                          luma_stats_to_json(luma_stats_of(*res.tone_stats, bits)));
+      }
       write_image((fs::path(dir) / "expected.png").string(), res.image);
 
       const cv::Mat ref = reference_remap(input, core.exact, static_cast<double>(req.border));
@@ -209,6 +246,7 @@ std::vector<std::string> generate_vectors(const std::string& recipe_path,
       stats.erase("config");
       stats.erase("input");
       stats.erase("output");
+      if (stats.contains("tone")) stats["tone"].erase("statistics_registers");  // expected_stats
       atomic_write_text((fs::path(dir) / "report.json").string(), stats.dump(2) + "\n");
       names.push_back(name);
     }

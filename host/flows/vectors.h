@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "host/sim/hls_model.h"
+
 namespace ldc {
 
 constexpr int kVectorFormatVersion = 1;
@@ -23,6 +25,9 @@ std::vector<std::string> generate_vectors(const std::string& recipe_path,
 /// Hex text of a frame as the core's m_video TDATA: one word per line, raster order,
 /// ceil(tdata_bits/4) lowercase digits (RGB: TDATA[7:0] = G, [15:8] = B, [23:16] = R).
 std::string frame_to_hex(const cv::Mat& image, const std::string& pixel_format);
+/// The vector pixel format of a tone stage's output: mono8/mono10/mono12 or rgb8 (RGB at 8 bits
+/// only); ldc::Error naming `origin` otherwise.
+std::string vector_output_pixel(PixelKind kind, int out_bits, const std::string& origin);
 /// Inverse of frame_to_hex; ldc::Error on malformed text.
 cv::Mat frame_from_hex(const std::string& text, int width, int height,
                        const std::string& pixel_format);

@@ -88,6 +88,53 @@ case "$case_name" in
     expect_error 2 "exactly one of" -- "$ldc" tone --out "$work/f"
     echo "ok: tone"
     ;;
+  tone_core)
+    # `generate --tone` puts the curve into the core (core.json "tone" + tone.* ROMs); `correct`
+    # applies it with the same bytes in every model and its report names the curve.
+    "$ldc" tone --image "$img" --method cho --out "$work/t" >/dev/null || fail "tone --image"
+    "$ldc" generate --lens "$lens" --pixel mono8 --tone "$work/t" --out "$work/core" \
+      >"$work/gen.txt" || fail "generate --tone DIR"
+    grep -q "tone stage: cho" "$work/gen.txt" || fail "generate did not report the tone stage: $(cat "$work/gen.txt")"
+    for f in tone.mem tone.coe tone.mif tone.h tone.bin; do [ -s "$work/core/$f" ] || fail "no $f"; done
+    cmp "$work/t/tone.bin" "$work/core/tone.bin" || fail "the core's tone.bin is not the ROM given"
+    grep -q '"TONE_TABLE"' "$work/core/core.json" || fail "core.json has no tone register map"
+    for m in fast hls rtl; do
+      "$ldc" correct --model $m --config "$work/core/core.json" --in "$img" --out "$work/$m.png" \
+        --report "$work/$m.json" >"$work/$m.txt" || fail "correct --model $m with a tone core"
+      grep -q '"method": "cho"' "$work/$m.json" || fail "$m report does not name the curve"
+      grep -q "tone: cho 8 -> 8 bits" "$work/$m.txt" || fail "$m summary: $(cat "$work/$m.txt")"
+    done
+    cmp "$work/fast.png" "$work/hls.png" || fail "tone core: fast and hls differ"
+    cmp "$work/fast.png" "$work/rtl.png" || fail "tone core: fast and rtl differ"
+    "$ldc" generate --lens "$lens" --out "$work/plain" >/dev/null || fail "generate without tone"
+    "$ldc" correct --config "$work/plain/core.json" --in "$img" --out "$work/plain.png" \
+      >/dev/null || fail "correct without tone"
+    cmp -s "$work/plain.png" "$work/fast.png" && fail "the tone curve changed nothing"
+    # A standard curve from its name, 8 -> 10 bits: 16-bit output.
+    "$ldc" generate --lens "$lens" --pixel mono8 --tone gamma:0.5 --tone-out-bits 10 \
+      --out "$work/g" >/dev/null || fail "generate --tone gamma:0.5"
+    [ "$(stat -c %s "$work/g/tone.bin")" -eq 512 ] || fail "10-bit tone entries are two bytes"
+    "$ldc" correct --config "$work/g/core.json" --in "$img" --out "$work/g_fast.png" >/dev/null \
+      || fail "correct gamma fast"
+    "$ldc" correct --model hls --config "$work/g/core.json" --in "$img" --out "$work/g_hls.png" \
+      >/dev/null || fail "correct gamma hls"
+    cmp "$work/g_fast.png" "$work/g_hls.png" || fail "gamma 8->10: fast and hls differ"
+    # Bad requests: exit 2 (usage) or 3 (input), nothing written.
+    expect_error 2 "needs --pixel" -- "$ldc" generate --lens "$lens" --tone srgb --out "$work/x1"
+    expect_error 2 "cho needs" -- "$ldc" generate --lens "$lens" --pixel mono8 --tone cho --out "$work/x2"
+    expect_error 3 "no_such" -- "$ldc" generate --lens "$lens" --pixel mono8 --tone "$work/no_such" \
+      --out "$work/x3"
+    expect_error 3 "8-bit samples" -- "$ldc" generate --lens "$lens" --pixel mono12 --tone "$work/t" \
+      --out "$work/x4"
+    expect_error 2 "tone-out-bits" -- "$ldc" generate --lens "$lens" --pixel mono8 --tone srgb \
+      --tone-out-bits 13 --out "$work/x5"
+    for d in x1 x2 x3 x4 x5; do [ ! -e "$work/$d" ] || fail "a refused generate wrote $d"; done
+    printf 'x' | dd of="$work/core/tone.bin" bs=1 seek=7 conv=notrunc 2>/dev/null
+    expect_error 3 "tone.bin" -- "$ldc" correct --config "$work/core/core.json" --in "$img" \
+      --out "$work/x6.png"
+    [ ! -e "$work/x6.png" ] || fail "a modified tone ROM still wrote output"
+    echo "ok: tone_core"
+    ;;
   bad_lens)
     printf '%%YAML:1.0\ncamera_matrix: [1, 2\n' >"$work/broken.yml"
     mkdir -p "$work/out"; echo keep >"$work/out/core.json"

@@ -8,7 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include "host/flows/correct.h"
 #include "host/flows/generate.h"
+#include "host/flows/tone_rom.h"
 #include "host/flows/vectors.h"
 #include "host/sim/hls_model.h"
 #include "host/util/file_util.h"
@@ -69,15 +71,44 @@ TEST(GoldenVectors, RegenerationIsByteIdentical) {
 class VectorCase : public ::testing::TestWithParam<std::string> {};
 
 using Runner = HlsRun (*)(const cv::Mat&, PixelKind, const QuantizedLut&, const CoreRegisters&);
+using ToneRunner = PipelineRun (*)(const cv::Mat&, PixelKind, const LoadedCore&);
 
-// Runs the case through `runner` and compares every sample with expected.hex.
-void expect_case_reproduced(const std::string& name, Runner runner, const char* model) {
+// A tone case: its statistics registers against expected_stats.json, every register.
+void expect_stats_reproduced(const fs::path& dir, const ToneStatsRegisters& got, int bits,
+                             const char* model) {
+  const std::string path = (dir / "expected_stats.json").string();
+  const LumaStats want = luma_stats_from_json(read_file_text(path), path);
+  const LumaStats have = luma_stats_of(got, bits);
+  EXPECT_EQ(have.histogram, want.histogram) << model;
+  EXPECT_EQ(have.pixels, want.pixels) << model;
+  EXPECT_EQ(have.sum_luma10, want.sum_luma10) << model;
+  EXPECT_EQ(have.min_luma10, want.min_luma10) << model;
+  EXPECT_EQ(have.max_luma10, want.max_luma10) << model;
+  EXPECT_EQ(have.block_contrast_sum10, want.block_contrast_sum10) << model;
+  EXPECT_EQ(have.block_count, want.block_count) << model;
+}
+
+// Runs the case through `runner` (a tone case: through `tone_runner`, the whole pipeline) and
+// compares every sample with expected.hex.
+void expect_case_reproduced(const std::string& name, Runner runner, ToneRunner tone_runner,
+                            const char* model) {
   const fs::path dir = kVectors / name;
   const LoadedCore core = load_core((dir / "core.json").string());
   ASSERT_TRUE(core.pixel.has_value());
-  const std::string fmt = pixel_kind_name(*core.pixel);
+  std::string fmt = pixel_kind_name(*core.pixel);
   const cv::Mat input = read_image((dir / "input.png").string());
-  const HlsRun run = runner(input, *core.pixel, core.lut, core.regs);
+  HlsRun run;
+  if (core.tone) {
+    fmt = vector_output_pixel(*core.pixel, core.tone->out_bits, name);
+    const PipelineRun pr = tone_runner(input, *core.pixel, core);
+    ASSERT_TRUE(pr.tone.has_value()) << model;
+    EXPECT_EQ(pr.tone->flags, 0u) << model;
+    expect_stats_reproduced(dir, pr.tone->stats, pixel_bits(*core.pixel), model);
+    run = pr.core;
+    run.image = pr.tone->image;
+  } else {
+    run = runner(input, *core.pixel, core.lut, core.regs);
+  }
   const cv::Mat want = frame_from_hex(read_file_text((dir / "expected.hex").string()),
                                       core.lut.width, core.lut.height, fmt);
   EXPECT_EQ(run.status.flags & ~(hw::kStatusOutside | hw::kStatusPartialBorder), 0u)
@@ -110,11 +141,25 @@ TEST_P(VectorCase, HlsCoreReproducesExpectedOutput) {
       [](const cv::Mat& src, PixelKind kind, const QuantizedLut& lut, const CoreRegisters& regs) {
         return run_hls_model(src, kind, lut, regs);
       },
-      "hls");
+      run_hls_pipeline, "hls");
 }
 
 TEST_P(VectorCase, RtlModelReproducesExpectedOutput) {
-  expect_case_reproduced(GetParam(), run_rtl_model, "rtl");
+  expect_case_reproduced(GetParam(), run_rtl_model, run_rtl_pipeline, "rtl");
+}
+
+TEST(GoldenVectors, ToneCasesCoverOnOffWidthsAndRgb) {
+  bool on = false, off = false, twelve_to_eight = false, rgb = false, eight_to_eight = false;
+  for (const std::string& name : case_names()) {
+    const LoadedCore core = load_core((kVectors / name / "core.json").string());
+    if (!core.tone) continue;
+    EXPECT_TRUE(fs::exists(kVectors / name / "expected_stats.json")) << name;
+    (core.tone_bypass ? off : on) = true;
+    if (pixel_bits(*core.pixel) == 12 && core.tone->out_bits == 8) twelve_to_eight = true;
+    if (pixel_bits(*core.pixel) == 8 && core.tone->out_bits == 8) eight_to_eight = true;
+    if (*core.pixel == PixelKind::kRgb8) rgb = true;
+  }
+  EXPECT_TRUE(on && off && twelve_to_eight && eight_to_eight && rgb);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllCases, VectorCase, ::testing::ValuesIn(case_names()));

@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: Apache-2.0
+// A core with a tone stage (`ldc generate --tone`): core.json + tone ROM round trip, and the three
+// models of the whole pipeline (fast engine + table lookup, HLS core + HLS tone stage, RtlCore
+// with RtlTone in lockstep behind it) bit-exact with each other on every output sample and every
+// statistics register. Oracles: the curve's own table applied to the corrected frame (the fast
+// path) and the host's direct per-block scan (luma_stats) for the registers.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "host/flows/correct.h"
+#include "host/flows/generate.h"
+#include "host/flows/tone_rom.h"
+#include "host/sim/fast_engine.h"
+#include "host/util/error.h"
+#include "host/util/file_util.h"
+#include "rtl_model/rtl_runner.h"
+
+namespace ldc {
+namespace {
+namespace fs = std::filesystem;
+
+LensModel small_lens(int w, int h) {
+  LensModel lens;
+  lens.kind = LensKind::kBrown;
+  lens.image_width = w;
+  lens.image_height = h;
+  lens.camera = {0.9 * w, 0.9 * w, (w - 1) / 2.0 + 1.3, (h - 1) / 2.0 - 0.7};
+  lens.brown[0] = -0.21;
+  lens.brown[1] = 0.04;
+  return lens;
+}
+
+cv::Mat random_image(int w, int h, PixelKind kind, unsigned seed) {
+  std::printf("input %dx%d %s seed %u\n", w, h, pixel_kind_name(kind).c_str(), seed);
+  std::mt19937 rng(seed);
+  const int max_value = (1 << pixel_bits(kind)) - 1;
+  // A dark frame with a bright corner: a histogram Cho's operator has something to do with.
+  std::uniform_int_distribution<int> dark(0, max_value / 4), any(0, max_value);
+  cv::Mat img(h, w, rtl::image_type_of(kind));
+  cv::Mat f = img.reshape(1);
+  for (int r = 0; r < f.rows; ++r)
+    for (int c = 0; c < f.cols; ++c) {
+      const int v = (r < h / 4 && c < f.cols / 4) ? any(rng) : dark(rng);
+      if (img.depth() == CV_8U)
+        f.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>(v);
+      else
+        f.at<std::uint16_t>(r, c) = static_cast<std::uint16_t>(v);
+    }
+  return img;
+}
+
+std::string out_dir(const std::string& name) {
+  const std::string dir = std::string(LDC_BINARY_DIR) + "/test_tone_pipeline/" + name;
+  fs::remove_all(dir);
+  make_directories(dir);
+  return dir;
+}
+
+LoadedCore tone_core(const std::string& name, PixelKind kind, const std::string& spec,
+                     std::optional<int> out_bits, bool bypass, GeneratedCore* built = nullptr) {
+  GenerateRequest req;
+  req.lens_model = small_lens(96, 72);
+  req.pixel = kind;
+  req.border = 3;
+  req.tone = spec;
+  req.tone_out_bits = out_bits;
+  req.tone_bypass = bypass;
+  GeneratedCore gen = build_core(req);
+  const std::string dir = out_dir(name);
+  write_core(gen, dir);
+  if (built) *built = gen;
+  return load_core(dir + "/core.json");
+}
+
+// Every sample of a and b; prints the first mismatches.
+std::size_t count_differing(const cv::Mat& a, const cv::Mat& b, const std::string& what) {
+  EXPECT_EQ(a.size(), b.size()) << what;
+  EXPECT_EQ(a.type(), b.type()) << what;
+  if (a.size() != b.size() || a.type() != b.type()) return 1;
+  std::size_t bad = 0;
+  std::ostringstream first;
+  const int ch = a.channels();
+  for (int v = 0; v < a.rows; ++v)
+    for (int u = 0; u < a.cols; ++u)
+      for (int c = 0; c < ch; ++c) {
+        const int x = a.depth() == CV_16U ? a.ptr<std::uint16_t>(v)[u * ch + c]
+                                          : a.ptr<std::uint8_t>(v)[u * ch + c];
+        const int y = b.depth() == CV_16U ? b.ptr<std::uint16_t>(v)[u * ch + c]
+                                          : b.ptr<std::uint8_t>(v)[u * ch + c];
+        if (x != y && bad++ < 8)
+          first << "  (" << u << "," << v << ") ch" << c << ": " << x << " vs " << y << "\n";
+      }
+  EXPECT_EQ(bad, 0u) << what << ": " << bad << " differing samples; first:\n" << first.str();
+  return bad;
+}
+
+void expect_same_registers(const ToneStatsRegisters& a, const ToneStatsRegisters& b,
+                           const std::string& what) {
+  EXPECT_EQ(a.histogram, b.histogram) << what;
+  EXPECT_EQ(a.sum_luma10, b.sum_luma10) << what;
+  EXPECT_EQ(a.min_luma10, b.min_luma10) << what;
+  EXPECT_EQ(a.max_luma10, b.max_luma10) << what;
+  EXPECT_EQ(a.contrast_sum10, b.contrast_sum10) << what;
+  EXPECT_EQ(a.block_count, b.block_count) << what;
+  EXPECT_EQ(a.pixels, b.pixels) << what;
+  EXPECT_EQ(a.frames, b.frames) << what;
+}
+
+struct Case {
+  const char* name;
+  PixelKind kind;
+  const char* spec;  ///< "stats" = Cho's operator on a stats.json of the input
+  int out_bits;
+  bool bypass;
+};
+
+TEST(TonePipeline, FastHlsAndCycleModelBitExact) {
+  const Case cases[] = {
+      {"mono8_cho", PixelKind::kMono8, "stats", 8, false},
+      {"mono12_srgb_to8", PixelKind::kMono12, "srgb", 8, false},
+      {"rgb8_gamma", PixelKind::kRgb8, "gamma:0.5", 8, false},
+      {"mono10_bt709_to12", PixelKind::kMono10, "bt709", 12, false},
+      {"rgb8_bypass_to10", PixelKind::kRgb8, "gamma:0.5", 10, true},
+  };
+  unsigned seed = 1200;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const cv::Mat input = random_image(96, 72, c.kind, ++seed);
+    std::string spec = c.spec;
+    if (spec == "stats") {
+      spec = out_dir(std::string(c.name) + "_stats") + "/stats.json";
+      atomic_write_text(spec, luma_stats_to_json(luma_stats(input, pixel_bits(c.kind))));
+    }
+    GeneratedCore gen;
+    const LoadedCore core = tone_core(c.name, c.kind, spec, c.out_bits, c.bypass, &gen);
+    ASSERT_TRUE(core.tone.has_value());
+    EXPECT_EQ(core.tone->table, gen.tone->table) << "tone.bin round trip";
+    EXPECT_EQ(core.tone->out_bits, c.out_bits);
+    EXPECT_EQ(core.tone_bypass, c.bypass);
+
+    FastOptions fo;
+    fo.threads = 1;
+    FastEngine engine(c.kind, core.lut, core.src_width, core.src_height, core.regs, fo);
+    const cv::Mat corrected = engine.run(input);
+    const ToneRun fast = fast_tone_stage(corrected, *core.tone, core.tone_bypass);
+    const PipelineRun hls = run_hls_pipeline(input, c.kind, core);
+    const PipelineRun rtl = run_rtl_pipeline(input, c.kind, core);
+    ASSERT_TRUE(hls.tone && rtl.tone);
+    EXPECT_EQ(count_differing(hls.core.image, corrected, "hls core vs fast"), 0u);
+    EXPECT_EQ(count_differing(rtl.core.image, corrected, "rtl core vs fast"), 0u);
+    EXPECT_EQ(count_differing(hls.tone->image, fast.image, "hls tone vs fast"), 0u);
+    EXPECT_EQ(count_differing(rtl.tone->image, fast.image, "rtl tone vs fast"), 0u);
+    expect_same_registers(hls.tone->stats, fast.stats, "hls registers vs luma_stats");
+    expect_same_registers(rtl.tone->stats, fast.stats, "rtl registers vs luma_stats");
+    EXPECT_EQ(hls.tone->flags, 0u);
+    EXPECT_EQ(rtl.tone->flags, 0u);
+    // Hand check of the lookup on one sample: output = table[input sample] (or MSB-aligned).
+    const int s0 = corrected.depth() == CV_8U ? corrected.ptr<std::uint8_t>(10)[10]
+                                              : corrected.ptr<std::uint16_t>(10)[10];
+    const int want = c.bypass ? s0 << (c.out_bits - pixel_bits(c.kind))
+                              : core.tone->table[static_cast<std::size_t>(s0)];
+    const int got = fast.image.depth() == CV_8U ? fast.image.ptr<std::uint8_t>(10)[10]
+                                                : fast.image.ptr<std::uint16_t>(10)[10];
+    EXPECT_EQ(got, want);
+  }
+}
+
+TEST(TonePipeline, CurveFromToneRomManifestEqualsTheRom) {
+  const std::string dir = out_dir("rom");
+  ToneRomRequest rq;
+  rq.stats_json = dir + "/stats.json";
+  atomic_write_text(rq.stats_json, luma_stats_to_json(luma_stats(
+                                       random_image(40, 30, PixelKind::kMono12, 7), 12)));
+  rq.method = "cho";
+  rq.in_bits = 12;
+  rq.out_bits = 8;
+  rq.out_dir = dir + "/rom";
+  const ToneRomResult rom = write_tone_rom(rq);
+  const ToneCurve a = tone_curve_from_spec(dir + "/rom", 12, std::nullopt);
+  EXPECT_EQ(a.table, rom.curve.table);
+  EXPECT_EQ(a.method, "cho");
+  EXPECT_EQ(a.out_bits, 8);
+  const ToneCurve b = tone_curve_from_spec(rq.stats_json, 12, 8);
+  EXPECT_EQ(b.table, rom.curve.table);
+  // Widths that do not match the ROM or the statistics are refused, naming the file.
+  for (const auto& bad : {std::make_pair(dir + "/rom", 8), std::make_pair(rq.stats_json, 10)}) {
+    try {
+      tone_curve_from_spec(bad.first, bad.second, std::nullopt);
+      ADD_FAILURE() << bad.first << " accepted for " << bad.second << "-bit samples";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), Error::kInput);
+      EXPECT_NE(std::string(e.what()).find(fs::path(bad.first).filename().string()),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  try {
+    tone_curve_from_spec(dir + "/rom", 12, 10);
+    ADD_FAILURE() << "--tone-out-bits 10 accepted for an 8-bit ROM";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Error::kInput);
+  }
+}
+
+TEST(TonePipeline, BadToneRequestsAndModifiedRomRefused) {
+  GenerateRequest req;
+  req.lens_model = small_lens(32, 24);
+  req.tone = "srgb";
+  try {
+    build_core(req);
+    ADD_FAILURE() << "--tone without --pixel accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Error::kUsage);
+  }
+  req.pixel = PixelKind::kMono8;
+  for (const char* spec : {"cho", "gamma:x", "log"}) {
+    req.tone = spec;
+    EXPECT_THROW(build_core(req), Error) << spec;
+  }
+  req.tone = "gamma:0.8";
+  GeneratedCore gen = build_core(req);
+  const std::string dir = out_dir("modified");
+  write_core(gen, dir);
+  ASSERT_TRUE(load_core(dir + "/core.json").tone.has_value());
+  std::vector<std::uint8_t> bytes = read_file_bytes(dir + "/tone.bin");
+  bytes[100] ^= 1;
+  atomic_write_bytes(dir + "/tone.bin", bytes);
+  try {
+    load_core(dir + "/core.json");
+    ADD_FAILURE() << "a modified tone.bin was loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Error::kInput);
+    EXPECT_NE(std::string(e.what()).find("tone.bin"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace ldc
