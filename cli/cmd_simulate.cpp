@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "cli/simulate.h"
+#include "host/flows/tone_loop.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -13,6 +14,7 @@ namespace cli {
 
 void add_simulate_command(CLI::App& app) {
   auto a = std::make_shared<rtl::SimulateOptions>();
+  auto tl = std::make_shared<ToneLoopOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Run a core through the cycle-level RTL model with real video timing; report latency, "
@@ -38,7 +40,20 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--frame-fifo", a->params.frame_fifo_depth, "Frames in flight (1..8)")
       ->capture_default_str();
-  cmd->callback([a]() {
+  cmd->add_option("--sequence", tl->sequence,
+                  "Tone closed loop over a frame sequence: tunnel (--in made dark, then bright) or "
+                  "a video file; statistics of frame k -> Cho's curve -> table of frame k+1");
+  cmd->add_option("--tone-out-bits", tl->out_bits, "Tone closed loop: output bits (8..12)")
+      ->check(CLI::Range(8, 12));
+  cmd->callback([a, tl]() {
+    if (!tl->sequence.empty()) {
+      tl->config = a->config;
+      tl->input = a->input;
+      tl->frames = a->frames > 1 ? a->frames : 10;
+      tl->report = a->report;
+      std::cout << run_tone_loop(*tl).summary;
+      return;
+    }
     if (a->params.lut_fifo_depth < 1 || a->params.out_fifo_depth < 1 ||
         a->params.frame_fifo_depth < 1 || a->params.frame_fifo_depth > rtl::kMaxFrameFifoDepth)
       throw Error("--lut-fifo and --out-fifo must be >= 1, --frame-fifo 1.." +

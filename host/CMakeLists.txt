@@ -42,7 +42,7 @@ ldc_library(ldc_artifacts
   artifacts/rom_text.cpp
   DEPS ldc_fit ldc_sim)
 ldc_library(ldc_flows
-  SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/tone_rom.cpp flows/vectors.cpp
+  SOURCES flows/correct.cpp flows/generate.cpp flows/sweep.cpp flows/tone_loop.cpp flows/tone_rom.cpp flows/vectors.cpp
   DEPS ldc_artifacts ldc_analysis)
 
 # Everything the host offers, for the layers above (calib, rtl_model, the CLI).

@@ -129,6 +129,14 @@ case "$case_name" in
     expect_error 2 "tone-out-bits" -- "$ldc" generate --lens "$lens" --pixel mono8 --tone srgb \
       --tone-out-bits 13 --out "$work/x5"
     for d in x1 x2 x3 x4 x5; do [ ! -e "$work/$d" ] || fail "a refused generate wrote $d"; done
+    # The closed loop over the tunnel sequence: one row per frame, the report per frame.
+    "$ldc" simulate --config "$work/core/core.json" --sequence tunnel --in "$img" --frames 7 \
+      --report "$work/loop.json" >"$work/loop.txt" 2>&1 || fail "simulate --sequence tunnel: $(cat "$work/loop.txt")"
+    grep -q "tone closed loop, 7 frames" "$work/loop.txt" || fail "loop summary: $(cat "$work/loop.txt")"
+    [ "$(grep -c '"nld_out"' "$work/loop.json")" -eq 7 ] || fail "loop report does not hold 7 frames"
+    expect_error 2 "expected tunnel or a video" -- "$ldc" simulate --config "$work/core/core.json" \
+      --sequence bogus --in "$img"
+    expect_error 2 "needs --in" -- "$ldc" simulate --config "$work/core/core.json" --sequence tunnel
     printf 'x' | dd of="$work/core/tone.bin" bs=1 seek=7 conv=notrunc 2>/dev/null
     expect_error 3 "tone.bin" -- "$ldc" correct --config "$work/core/core.json" --in "$img" \
       --out "$work/x6.png"
