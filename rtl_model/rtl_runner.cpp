@@ -32,21 +32,66 @@ void check_image(const cv::Mat& src, PixelKind kind) {
 
 namespace {
 
+template <class Px, class Precision, int kOut>
+RtlRunResult run_tone_out(const std::vector<cv::Mat>& frames, const QuantizedLut& lut,
+                          const CoreRegisters& regs, const RtlRunOptions& opt) {
+  if (opt.tone.per_channel) {
+    if constexpr (Px::kChannels == 3)
+      return run_detail::run_core<Px, RtlCore<Px, Precision>, RtlTone<Px, kOut, true>>(frames, lut,
+                                                                                       regs, opt);
+    throw Error("tone block: per-channel tables need an RGB core", Error::kUsage);
+  }
+  return run_detail::run_core<Px, RtlCore<Px, Precision>, RtlTone<Px, kOut, false>>(frames, lut,
+                                                                                    regs, opt);
+}
+
+/// The core alone, or with the tone block of opt.tone behind it.
+template <class Px, class Precision>
+RtlRunResult run_chain(const std::vector<cv::Mat>& frames, const QuantizedLut& lut,
+                       const CoreRegisters& regs, const RtlRunOptions& opt) {
+  if (opt.tone.tables.empty())
+    return run_detail::run_core<Px, RtlCore<Px, Precision>>(frames, lut, regs, opt);
+  const std::size_t want_tables = opt.tone.per_channel ? 3u : 1u;
+  if (opt.tone.tables.size() != want_tables)
+    throw Error("tone block: " + std::to_string(want_tables) + " table(s) expected", Error::kUsage);
+  for (const std::vector<std::uint16_t>& t : opt.tone.tables) {
+    if (t.size() != (std::size_t{1} << Px::kBits))
+      throw Error("tone block: a table needs " + std::to_string(1 << Px::kBits) + " entries",
+                  Error::kUsage);
+    for (const std::uint16_t e : t)
+      if (e >> opt.tone.out_bits)
+        throw Error("tone block: an entry exceeds " + std::to_string(opt.tone.out_bits) + " bits",
+                    Error::kUsage);
+  }
+  switch (opt.tone.out_bits) {
+    case 8:
+      return run_tone_out<Px, Precision, 8>(frames, lut, regs, opt);
+    case 9:
+      return run_tone_out<Px, Precision, 9>(frames, lut, regs, opt);
+    case 10:
+      return run_tone_out<Px, Precision, 10>(frames, lut, regs, opt);
+    case 11:
+      return run_tone_out<Px, Precision, 11>(frames, lut, regs, opt);
+    case 12:
+      return run_tone_out<Px, Precision, 12>(frames, lut, regs, opt);
+    default:
+      throw Error("tone block: output bits " + std::to_string(opt.tone.out_bits) + " not in 8..12",
+                  Error::kUsage);
+  }
+}
+
 template <class Precision>
 RtlRunResult run_preset(const std::vector<cv::Mat>& frames, PixelKind kind, const QuantizedLut& lut,
                         const CoreRegisters& regs, const RtlRunOptions& opt) {
   switch (kind) {
     case PixelKind::kMono8:
-      return run_detail::run_core<PixelMono8, RtlCore<PixelMono8, Precision>>(frames, lut, regs,
-                                                                              opt);
+      return run_chain<PixelMono8, Precision>(frames, lut, regs, opt);
     case PixelKind::kRgb8:
-      return run_detail::run_core<PixelRgb8, RtlCore<PixelRgb8, Precision>>(frames, lut, regs, opt);
+      return run_chain<PixelRgb8, Precision>(frames, lut, regs, opt);
     case PixelKind::kMono10:
-      return run_detail::run_core<PixelMono10, RtlCore<PixelMono10, Precision>>(frames, lut, regs,
-                                                                                opt);
+      return run_chain<PixelMono10, Precision>(frames, lut, regs, opt);
     case PixelKind::kMono12:
-      return run_detail::run_core<PixelMono12, RtlCore<PixelMono12, Precision>>(frames, lut, regs,
-                                                                                opt);
+      return run_chain<PixelMono12, Precision>(frames, lut, regs, opt);
   }
   throw Error("unknown pixel format");
 }
@@ -172,6 +217,29 @@ HlsRun run_rtl_model(const cv::Mat& src, PixelKind kind, const LoadedCore& core)
   rtl::RtlRunOptions opt;
   opt.generator = rtl::generator_config_of(core);
   return hls_run_of(rtl::run_rtl({src}, kind, core.lut, core.regs, opt), kind, core.lut);
+}
+
+PipelineRun run_rtl_pipeline(const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+  PipelineRun pr;
+  if (!core.tone) {
+    pr.core = run_rtl_model(src, kind, core);
+    return pr;
+  }
+  rtl::RtlRunOptions opt;
+  opt.generator = rtl::generator_config_of(core);
+  opt.tone.out_bits = core.tone->out_bits;
+  opt.tone.tables = {core.tone->table};
+  opt.tone.bypass = core.tone_bypass;
+  const rtl::RtlRunResult r = rtl::run_rtl({src}, kind, core.lut, core.regs, opt);
+  pr.core = hls_run_of(r, kind, core.lut);
+  if (r.tone_frames.empty() || r.tone_stats.empty())
+    throw Error("the cycle model's tone block did not finish the frame (internal error)");
+  ToneRun t;
+  t.image = r.tone_frames.front();
+  t.stats = r.tone_stats.front();
+  t.flags = r.tone_flags;
+  pr.tone = t;
+  return pr;
 }
 
 }  // namespace ldc

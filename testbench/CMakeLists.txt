@@ -60,6 +60,8 @@ ldc_test(rtl_model/test_rtl_generators ldc_rtl)
 ldc_test(rtl_model/test_rtl_model ldc_rtl)
 ldc_test(rtl_model/test_rtl_streams ldc_rtl)
 ldc_test(rtl_model/test_rtl_tone ldc_rtl)
+ldc_test(rtl_model/test_tone_pipeline ldc_rtl)
+ldc_test(host/flows/test_tone_loop ldc_flows)
 ldc_test(cli/test_rtl_timing ldc_cli)
 ldc_test(host/util/test_chart ldc_util)
 ldc_test(host/util/test_enum_names ldc_util)
@@ -71,7 +73,7 @@ ldc_test(host/flows/test_vector_oracles ldc_flows)
 target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
-foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone
+foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone tone_core
              correct_models correct_video dots_2560 bad_image_files bad_paths bad_values sweep_formats
              verilog_model wide_core)
   add_test(NAME Cli.${case}
