@@ -68,7 +68,17 @@ void add_correct_command(CLI::App& app) {
       opt.runner = [](const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
         return run_rtl_pipeline(src, kind, core);
       };
-    if (a->model == "verilog") opt.runner = cli::run_verilog_model;
+    if (a->model == "verilog")
+      opt.runner = [](const cv::Mat& src, PixelKind kind, const LoadedCore& core) {
+        if (core.tone)
+          throw Error(
+              "--model verilog: rtl/ has no tone stage yet; run this core with --model "
+              "rtl, hls or fast",
+              Error::kUsage);
+        PipelineRun pr;
+        pr.core = cli::run_verilog_model(src, kind, core);
+        return pr;
+      };
     opt.config = a->config;
     opt.input = a->in;
     opt.output = a->out;
