@@ -6,6 +6,7 @@ project(ldc VERSION 0.1.0 LANGUAGES CXX)
 option(LDC_WERROR "Treat warnings in project code as errors" ON)
 option(LDC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LDC_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
+option(LDC_FUZZ "Build only the parser libraries and their libFuzzer targets (clang; scripts/fuzz)" OFF)
 set(LDC_VENDOR_HLS_INCLUDE "" CACHE PATH
     "Folder holding vendor ap_int.h / ap_fixed.h (Xilinx's, or a Vitis include dir) to build the core against instead of hls/emu; empty = hls/emu")
 
@@ -31,8 +32,17 @@ endif()
 enable_testing()
 include(GoogleTest)
 
+if(LDC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "LDC_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
 add_subdirectory(hls)
 add_subdirectory(host)
+if(LDC_FUZZ)
+  # The fuzz build (scripts/fuzz): the parser libraries and the fuzz targets, nothing else.
+  add_subdirectory(testbench/fuzz)
+  return()
+endif()
 add_subdirectory(calib)
 add_subdirectory(rtl_model)
 add_subdirectory(rtl)

@@ -109,6 +109,20 @@ void run(const GenerateArgs& a) {
         "--border " + std::to_string(a.border) + " does not fit " + pixel_kind_name(*req.pixel),
         Error::kUsage);
   write_core(core, a.out);
+  // --out-size alone keeps the lens's camera matrix (cv::undistort's convention): a larger
+  // output is not rescaled or recentred, so say where the picture lands.
+  if (req.lens_path && req.geometry.width && !req.geometry.alpha && !req.geometry.camera &&
+      (core.lut.width != core.src_width || core.lut.height != core.src_height)) {
+    const bool larger = core.lut.width > core.src_width || core.lut.height > core.src_height;
+    std::cerr << "warning: --out-size " << core.lut.width << "x" << core.lut.height
+              << " differs from the lens's " << core.src_width << "x" << core.src_height
+              << " image and keeps its camera matrix (no --alpha or --new-camera): the picture is "
+              << (larger ? "not rescaled or recentred; it stays in the top-left " +
+                               std::to_string(core.src_width) + "x" +
+                               std::to_string(core.src_height) + " corner"
+                         : std::string("cropped to the top-left of the lens's image"))
+              << ". Use --alpha 0..1 (rescaled and centred) or --new-camera fx,fy,cx,cy.\n";
+  }
   const auto& lb = core.config["line_buffer"];
   std::cout << "ldc generate: " << core.src_width << "x" << core.src_height << " -> "
             << core.lut.width << "x" << core.lut.height << ", mode " << a.mode << ", precision "

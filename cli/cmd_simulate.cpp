@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `ldc simulate`: a generated core through the cycle-level model with real video timing.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 
@@ -38,7 +39,10 @@ void add_simulate_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--frame-fifo", a->params.frame_fifo_depth, "Frames in flight (1..8)")
       ->capture_default_str();
-  cmd->callback([a]() {
+  auto fail_on_stall = std::make_shared<bool>(false);
+  cmd->add_flag("--fail-on-stall", *fail_on_stall,
+                "Exit 7 if the core ever held its input (TREADY low: a sensor cannot wait)");
+  cmd->callback([a, fail_on_stall]() {
     if (a->params.lut_fifo_depth < 1 || a->params.out_fifo_depth < 1 ||
         a->params.frame_fifo_depth < 1 || a->params.frame_fifo_depth > rtl::kMaxFrameFifoDepth)
       throw Error("--lut-fifo and --out-fifo must be >= 1, --frame-fifo 1.." +
@@ -51,6 +55,13 @@ void add_simulate_command(CLI::App& app) {
                   Error::kHardware);
     if (r.hls_mismatch)
       throw Error("the cycle model and the HLS model differ (see the report)", Error::kHardware);
+    const auto& tp = r.report.at("throughput");
+    if (*fail_on_stall && tp.at("input_stall_cycles").get<std::uint64_t>() != 0)
+      throw Error("--fail-on-stall: the core held its input for " +
+                      std::to_string(tp.at("input_stall_cycles").get<std::uint64_t>()) +
+                      " clocks (" + std::to_string(tp.at("line_starts_held").get<std::uint64_t>()) +
+                      " line starts held): a sensor that cannot wait would lose those pixels",
+                  Error::kHardware);
   });
 }
 

@@ -120,7 +120,10 @@ SimulateResult simulate(const SimulateOptions& opt) {
   auto measured = [](std::uint64_t v) { return v ? json(v) : json(nullptr); };
   const std::uint64_t frame_clocks =
       s.in_frame_period ? s.in_frame_period : static_cast<std::uint64_t>(timing.frame_clocks());
-  const double out_rate = ratio(s.out_pixels, s.out_pixels + s.out_line_bubbles);
+  // A clock in an output line counts against the rate whether TVALID is low (a bubble) or the
+  // sink holds TREADY low (backpressure): with --out-ready periodic:1:1 the rate is 0.5.
+  const double out_rate =
+      ratio(s.out_pixels, s.out_pixels + s.out_line_bubbles + s.out_backpressure_cycles);
   const double in_rate = ratio(s.in_beats, s.in_beats + s.in_stall_cycles);
   constexpr std::uint32_t kNotFaults = kInformativeStatusBits | kStatusInputStalled;
 
@@ -197,6 +200,7 @@ SimulateResult simulate(const SimulateOptions& opt) {
              {"line_buffer_rows_capacity", opt.params.max_line_rows},
              {"lut_fifo_hwm", s.lut_fifo_hwm},
              {"out_fifo_hwm", s.out_fifo_hwm},
+             {"out_fifo_credits_hwm", s.out_credits_hwm},
              {"frame_fifo_hwm", s.frame_fifo_hwm}}},
            {"status",
             {{"flags", run.flags},
@@ -241,9 +245,10 @@ SimulateResult simulate(const SimulateOptions& opt) {
   }
   out << "\n";
   std::snprintf(buf, sizeof buf,
-                "  throughput in active lines: output %.4f px/clock (%llu bubbles), input %.4f "
-                "px/clock (%llu stall clocks)\n",
-                out_rate, static_cast<unsigned long long>(s.out_line_bubbles), in_rate,
+                "  throughput in active lines: output %.4f px/clock (%llu bubbles, %llu "
+                "backpressure clocks), input %.4f px/clock (%llu stall clocks)\n",
+                out_rate, static_cast<unsigned long long>(s.out_line_bubbles),
+                static_cast<unsigned long long>(s.out_backpressure_cycles), in_rate,
                 static_cast<unsigned long long>(s.in_stall_cycles));
   out << buf;
   if (s.in_frame_period != 0) {
@@ -263,10 +268,12 @@ SimulateResult simulate(const SimulateOptions& opt) {
   out << buf;
   std::snprintf(buf, sizeof buf,
                 "  occupancy high-water: line buffer %d of %d rows (N register %d), LUT FIFO "
-                "%d/%d, output FIFO %d/%d, frames in flight %d/%d\n",
+                "%d/%d, output FIFO %d/%d (%d/%d credits with the beats in flight), frames in "
+                "flight %d/%d\n",
                 s.line_rows_hwm, opt.params.max_line_rows, core.regs.line_rows, s.lut_fifo_hwm,
                 opt.params.lut_fifo_depth, s.out_fifo_hwm, opt.params.out_fifo_depth,
-                s.frame_fifo_hwm, opt.params.frame_fifo_depth);
+                s.out_credits_hwm, opt.params.out_fifo_depth, s.frame_fifo_hwm,
+                opt.params.frame_fifo_depth);
   out << buf;
   if (use_gen) {
     std::snprintf(buf, sizeof buf,

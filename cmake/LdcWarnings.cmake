@@ -17,6 +17,13 @@ if(LDC_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(ldc_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
+if(LDC_FUZZ)
+  # Coverage instrumentation for libFuzzer in every project object; the fuzz binaries add the
+  # libFuzzer runtime (-fsanitize=fuzzer) at link time (testbench/fuzz/CMakeLists.txt).
+  target_compile_options(ldc_sanitize INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(ldc_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
 
 # Every project target links this: warnings + (optional) sanitizers + language level.
 add_library(ldc_project INTERFACE)

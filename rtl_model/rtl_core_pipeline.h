@@ -14,6 +14,7 @@ void RtlCore<Px, P>::output_step(std::int64_t t_next, bool lut_acc, bool out_acc
   // Credit: one free output FIFO entry per beat in flight behind the issue stage.
   const int in_flight = (s2_.valid ? 1 : 0) + (s3_.valid ? 1 : 0) + (s4_.valid ? 1 : 0);
   const bool credit = out_fifo_.size() + in_flight < out_fifo_.depth();
+  stats_.out_credits_hwm = std::max(stats_.out_credits_hwm, out_fifo_.size() + in_flight);
 
   // Output FIFO -> m_axis_video.
   if (out_acc) {

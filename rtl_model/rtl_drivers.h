@@ -53,9 +53,18 @@ class VideoSource {
     for (int l = 0; l < f.height; ++l) total_beats_ += static_cast<std::uint64_t>(beats_of(f, l));
     frames_.push_back(std::move(f));
   }
+  /// Holds TVALID low with probability `p` on each clock a beat is waiting (a source with gaps
+  /// inside its lines, for stream-fault tests): the beat is delayed, not dropped, and the raster
+  /// timeline waits for it. Default 0.
+  void set_gap_probability(double p, std::uint32_t seed) {
+    gap_probability_ = p;
+    gap_rng_.seed(seed);
+  }
   void drive(Core& m) {
     if (!have_) next_slot();
-    m.s_axis_video_tvalid = have_ ? 1 : 0;
+    gap_ = have_ && gap_probability_ > 0 &&
+           std::uniform_real_distribution<double>(0, 1)(gap_rng_) < gap_probability_;
+    m.s_axis_video_tvalid = have_ && !gap_ ? 1 : 0;
     m.s_axis_video_tdata = beat_.data;
     m.s_axis_video_tuser = beat_.user ? 1 : 0;
     m.s_axis_video_tlast = beat_.last ? 1 : 0;
@@ -64,7 +73,7 @@ class VideoSource {
     if (accepted) {
       have_ = false;
       ++beats_sent_;
-    } else if (have_) {
+    } else if (have_ && !gap_) {
       ++stall_cycles_;
     }
   }
@@ -107,8 +116,11 @@ class VideoSource {
   std::size_t fi_ = 0;
   int line_ = 0, col_ = 0;
   bool have_ = false;
+  bool gap_ = false;  // TVALID held low this clock (set_gap_probability)
   Beat beat_;
   std::uint64_t beats_sent_ = 0, stall_cycles_ = 0, total_beats_ = 0, offered_ = 0;
+  double gap_probability_ = 0;
+  std::mt19937 gap_rng_{1};
 };
 
 /// LUT stream source: the LUT words, repeated once per frame. TVALID is high whenever a word is

@@ -68,9 +68,14 @@ ldc_test(calib/test_target_renderer ldc_calib)
 # libsystemc needs an sc_main, which only the oracle test defines.
 target_link_libraries(test_ap_fixed_systemc PRIVATE PkgConfig::SYSTEMC)
 
+# Parser fuzz harnesses: corpus replay in every build (testbench/fuzz, docs/fuzzing.md).
+add_subdirectory(fuzz)
+
 # The command line end to end (testbench/cli/test_cli.sh): flows, model agreement, bad input.
 foreach(case pipeline bad_lens impossible_model bad_image bad_core calibrate_lines niq tone
-             correct_models correct_video dots_2560 bad_image_files bad_paths bad_values)
+             correct_models correct_video dots_2560 bad_image_files bad_paths bad_values
+             coords vectors sweep report report_modes calibrate_dots calibrate_chessboard
+             exit_codes misleading)
   add_test(NAME Cli.${case}
     COMMAND ${PROJECT_SOURCE_DIR}/testbench/cli/test_cli.sh $<TARGET_FILE:ldc> ${PROJECT_SOURCE_DIR}
             ${PROJECT_BINARY_DIR}/test_cli/${case} ${case})

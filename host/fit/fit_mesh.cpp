@@ -284,12 +284,25 @@ MeshFit quantize_mesh(const MeshModel& model, const DenseMap& exact, const GenFo
   out.lut = run_mesh_generator(out.params, fmt);
   out.report.quantized =
       generator_coord_error(exact, out.lut, out.params.in_width, out.params.in_height);
-  if (out.report.quantized.stats.max > max_coord_error)
+  if (out.report.quantized.stats.max > max_coord_error) {
+    // Advise what actually limits: a finer mesh only helps when the unquantized mesh misses the
+    // bound; when it meets it, the node offsets' fraction bits (--coef-bits) are the limit.
+    std::string advice = "use a smaller --mesh-spacing or a looser --max-coord-error";
+    if (model.fit_max <= max_coord_error) {
+      const BitRange r = coef_frac_range(CoordMode::kMesh);
+      advice = "the unquantized mesh meets the bound, so the node offsets' " +
+               std::to_string(fmt.coef_frac_bits) +
+               " fraction bits are the limit, not the spacing: " +
+               (fmt.coef_frac_bits < r.hi
+                    ? "use a larger --coef-bits (up to " + std::to_string(r.hi) + ")"
+                    : std::string("--coef-bits is at its maximum ") + std::to_string(r.hi)) +
+               " or a looser --max-coord-error";
+    }
     throw Error(bound_failure_message(
                     "--mode mesh (spacing " + std::to_string(1 << model.base.log2_spacing) + " px)",
-                    max_coord_error, out.report,
-                    "use a smaller --mesh-spacing or a looser --max-coord-error"),
+                    max_coord_error, out.report, advice),
                 Error::kBound);
+  }
   return out;
 }
 

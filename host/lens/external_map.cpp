@@ -50,7 +50,7 @@ cv::Mat read_tiff(const std::string& path) {
   return m;
 }
 
-cv::Mat read_filestorage(const std::string& path, bool is_x) {
+cv::Mat read_filestorage_nodes(const std::string& path, bool is_x) {
   const std::string text = read_file_text(path);
   cv::FileStorage fs;
   try {
@@ -101,6 +101,17 @@ cv::Mat read_filestorage(const std::string& path, bool is_x) {
                     type_name(m.type()),
                 Error::kInput);
   return m;
+}
+
+// OpenCV's node accessors assert (cv::Exception) on a document of the wrong shape, e.g. fs[key]
+// when the top level is a sequence: a malformed file, not an internal error (found by fuzzing,
+// testbench/fuzz/corpus/map_yml).
+cv::Mat read_filestorage(const std::string& path, bool is_x) {
+  try {
+    return read_filestorage_nodes(path, is_x);
+  } catch (const cv::Exception& e) {
+    throw Error(path + ": OpenCV FileStorage cannot read it: " + cv_reason(e), Error::kInput);
+  }
 }
 
 cv::Mat read_one(const std::string& path, bool is_x) {

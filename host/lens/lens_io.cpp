@@ -107,8 +107,9 @@ std::optional<int> read_int(const cv::FileStorage& fs, const char* key, const st
   return static_cast<int>(n);
 }
 
-LensModel lens_from_opencv(const std::string& text, const std::string& path,
-                           const std::string& source_format, std::optional<LensKind> force_kind) {
+LensModel lens_from_opencv_nodes(const std::string& text, const std::string& path,
+                                 const std::string& source_format,
+                                 std::optional<LensKind> force_kind) {
   cv::FileStorage fs;
   try {
     fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
@@ -199,6 +200,18 @@ LensModel lens_from_opencv(const std::string& text, const std::string& path,
   if (const std::optional<int> flags = read_int(fs, "flags", path))
     lens.provenance["flags"] = *flags;
   return lens;
+}
+
+// OpenCV's node accessors assert (cv::Exception) on a document of the wrong shape, e.g. fs[key]
+// when the top level is a sequence: every such case is a malformed file, not an internal error
+// (found by fuzzing, testbench/fuzz/corpus/lens).
+LensModel lens_from_opencv(const std::string& text, const std::string& path,
+                           const std::string& source_format, std::optional<LensKind> force_kind) {
+  try {
+    return lens_from_opencv_nodes(text, path, source_format, force_kind);
+  } catch (const cv::Exception& e) {
+    fail(path, "OpenCV FileStorage cannot read it: " + cv_reason(e));
+  }
 }
 
 // ---- discorpy text

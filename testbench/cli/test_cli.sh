@@ -408,6 +408,160 @@ EOF3
       || fail "sweep: the exit-6 verdict is not printed exactly once: $out"
     echo "ok: bad values"
     ;;
+  coords)
+    # `coords` writes the generator's exact fixed-point coordinates as float TIFFs; fed back as an
+    # external map they quantize to the same LUT words (oracle: the round trip, lut.bin equal).
+    generate
+    "$ldc" coords --config "$work/core/core.json" --out-x "$work/x.tif" --out-y "$work/y.tif" \
+      >"$work/coords.txt" || fail "coords: $(cat "$work/coords.txt")"
+    for f in x.tif y.tif; do [ -s "$work/$f" ] || fail "coords wrote no $f"; done
+    "$ldc" generate --map-x "$work/x.tif" --map-y "$work/y.tif" --in-size 640x480 \
+      --out "$work/back" >/dev/null || fail "generate from the coords maps"
+    cmp "$work/core/lut.bin" "$work/back/lut.bin" || fail "coords -> generate changed the LUT"
+    echo "ok: coords"
+    ;;
+  vectors)
+    # `vectors` regenerates the golden vectors: every checked-in file, byte for byte (oracle: the
+    # committed vectors/ and their manifest).
+    "$ldc" vectors --recipe "$src/vectors/recipe.json" --out "$work/v" >"$work/vectors.txt" \
+      || fail "vectors: $(cat "$work/vectors.txt")"
+    ( cd "$src/vectors" && find . -type f ! -path './demo/*' | sort ) >"$work/want.txt"
+    [ -s "$work/want.txt" ] || fail "no checked-in vectors found"
+    while read -r f; do
+      cmp -s "$src/vectors/$f" "$work/v/$f" || fail "vectors: $f differs from the checked-in file"
+    done <"$work/want.txt"
+    echo "ok: vectors ($(wc -l <"$work/want.txt") files identical)"
+    ;;
+  sweep)
+    # A small lut sweep: the table and the chosen format are written; a bound no format meets is
+    # exit 6 with the verdict printed once.
+    "$ldc" sweep --lens "$lens" --mode lut --coord-frac 4..6 --out "$work/sw" >"$work/sweep.txt" \
+      || fail "sweep: $(cat "$work/sweep.txt")"
+    ls "$work/sw" | grep -q . || fail "sweep wrote nothing into its output directory"
+    expect_error 6 "no format" -- "$ldc" sweep --lens "$lens" --mode lut --coord-frac 4..5 \
+      --max-coord-error 0.0001 --out "$work/sw6"
+    out="$("$ldc" sweep --lens "$lens" --mode lut --coord-frac 4..5 --max-coord-error 0.0001 \
+      --out "$work/sw6b" 2>&1)"
+    [ "$(grep -c "no format" <<<"$out")" -eq 1 ] || fail "the exit-6 verdict is not printed once: $out"
+    echo "ok: sweep"
+    ;;
+  report)
+    # The accuracy table from a fresh clone's data (the shared image replaced by the bundled one
+    # when absent), run from another directory: both cases and the JSON.
+    ( cd "$work" && "$ldc" report --out "$work/r.json" >"$work/report.txt" ) \
+      || fail "report: $(cat "$work/report.txt")"
+    grep -q '"format": "ldc-accuracy-report"' "$work/r.json" || fail "report JSON has no format"
+    [ "$(grep -c '"case"' "$work/r.json")" -eq 2 ] || fail "report JSON does not hold 2 cases"
+    grep -q "cv::remap" "$work/report.txt" || fail "report table names no cv::remap row"
+    echo "ok: report"
+    ;;
+  report_modes)
+    # report-modes from another directory (its default paths are anchored at the source tree).
+    ( cd "$work" && "$ldc" report-modes --out "$work/m.json" --markdown "$work/m.md" \
+        >"$work/modes.txt" ) || fail "report-modes: $(cat "$work/modes.txt")"
+    grep -q '"format": "ldc-modes-report"' "$work/m.json" || fail "report-modes JSON has no format"
+    for m in lut poly radial mesh; do grep -q "$m" "$work/m.md" || fail "markdown lacks mode $m"; done
+    echo "ok: report-modes"
+    ;;
+  calibrate_dots)
+    # A dot target rendered through a known radial lens, calibrated; the lens file feeds
+    # generate, and the discorpy export reads back through the lens reader.
+    cat >"$work/truth.json" <<'EOF2'
+{"format": "ldc-lens", "version": 1, "model": "radial", "direction": "undistorted_to_distorted",
+ "image_size": [640, 480], "center": {"x": 322.5, "y": 236.0},
+ "coefficients": [1.0, 0.0, -5.0e-7, 0.0, 0.0]}
+EOF2
+    "$ldc" render-target --kind dots --lens "$work/truth.json" --grid 21x15 --pitch 28 \
+      --out "$work/dots.png" >/dev/null || fail "render-target dots"
+    "$ldc" calibrate dots --image "$work/dots.png" --out "$work/lens.json" \
+      --report "$work/r.json" --export-discorpy "$work/coef.txt" >"$work/cal.txt" \
+      || fail "calibrate dots: $(cat "$work/cal.txt")"
+    grep -q '"model": "radial"' "$work/lens.json" || fail "calibrate dots wrote no radial lens"
+    [ -s "$work/r.json" ] || fail "calibrate dots wrote no report"
+    "$ldc" generate --lens "$work/lens.json" --out "$work/core" >/dev/null \
+      || fail "generate from the calibrated lens"
+    "$ldc" generate --lens "$work/coef.txt" --in-size 640x480 --out "$work/core2" >/dev/null \
+      || fail "generate from the discorpy export"
+    echo "ok: calibrate dots"
+    ;;
+  calibrate_chessboard)
+    # Five chessboard views rendered through a known Brown lens with different poses, calibrated;
+    # the lens file feeds generate.
+    i=0
+    for h in "1,0,120,0,1,90,0,0,1" "0.9,0.1,150,-0.05,0.95,100,0.0002,0,1" \
+             "1.05,-0.1,90,0.08,1,80,0,0.0003,1" "0.95,0,140,0,0.9,120,-0.0002,0.0001,1" \
+             "1,0.15,100,-0.1,1.05,70,0.0001,-0.0002,1"; do
+      "$ldc" render-target --kind chessboard --lens "$lens" --grid 9x6 --pitch 1 \
+        --homography "$(awk -F, '{printf "%g,%g,%g,%g,%g,%g,%g,%g,%g", $1*40,$2*40,$3,$4*40,$5*40,$6,$7*40,$8*40,$9}' <<<"$h")" \
+        --out "$work/view$i.png" >/dev/null || fail "render-target chessboard view $i"
+      i=$((i + 1))
+    done
+    "$ldc" calibrate chessboard --pattern 9x6 --square 1 --model brown --images "$work"/view*.png \
+      --out "$work/lens.json" --report "$work/r.json" >"$work/cal.txt" \
+      || fail "calibrate chessboard: $(cat "$work/cal.txt")"
+    grep -q '"model": "brown"' "$work/lens.json" || fail "calibrate chessboard wrote no brown lens"
+    "$ldc" generate --lens "$work/lens.json" --out "$work/core" >/dev/null \
+      || fail "generate from the calibrated lens"
+    echo "ok: calibrate chessboard"
+    ;;
+  exit_codes)
+    # Exit 7 (the core raised a status error; the output is still written, and said so): a
+    # core.json whose line buffer is smaller than the map needs. Exit 5: a capacity asked for
+    # that the map exceeds. Exit 8: an output that cannot be written.
+    generate
+    python3 - "$work/core/core.json" "$work/small/core.json" <<'EOF2' || fail "edit core.json"
+import json, os, shutil, sys
+src, dst = sys.argv[1], sys.argv[2]
+os.makedirs(os.path.dirname(dst))
+for f in os.listdir(os.path.dirname(src)):
+    shutil.copy(os.path.join(os.path.dirname(src), f), os.path.dirname(dst))
+c = json.load(open(src))
+c["line_buffer"]["rows"] = 2
+c["line_buffer"]["latency_rows"] = 1
+json.dump(c, open(dst, "w"), indent=2)
+EOF2
+    expect_error 7 "status" -- "$ldc" correct --config "$work/small/core.json" --in "$img" \
+      --out "$work/x7.png"
+    [ -s "$work/x7.png" ] || fail "exit 7 must still write the output"
+    expect_error 7 "status" -- "$ldc" simulate --config "$work/small/core.json" \
+      --timing 640x480p60
+    expect_error 5 "capacity is 8 rows" -- "$ldc" generate --lens "$lens" --max-rows 8 \
+      --out "$work/refused"
+    [ ! -e "$work/refused/core.json" ] || fail "a refused generate wrote core.json"
+    expect_error 8 "output directory" -- "$ldc" correct --config "$work/core/core.json" --in "$img" \
+      --out "$work/nodir/x.png"
+    # --fail-on-stall: output backpressure that reaches the input is exit 7; without the flag 0.
+    "$ldc" simulate --config "$work/core/core.json" --timing 640x480p60 \
+      --out-ready periodic:1:1 >"$work/stall.txt" || fail "simulate with backpressure"
+    grep -q "output 0.5000 px/clock" "$work/stall.txt" \
+      || fail "periodic:1:1 is not reported as 0.5 px/clock: $(cat "$work/stall.txt")"
+    expect_error 7 "fail-on-stall: the core held its input" -- "$ldc" simulate \
+      --config "$work/core/core.json" --timing 640x480p60 --out-ready periodic:1:1 --fail-on-stall
+    "$ldc" simulate --config "$work/core/core.json" --timing 640x480p60 --fail-on-stall \
+      >/dev/null || fail "--fail-on-stall failed a run without stalls"
+    echo "ok: exit codes"
+    ;;
+  misleading)
+    # --out-size larger than the lens's image keeps the camera matrix: the picture stays in the
+    # top-left corner, and generate says so.
+    out="$("$ldc" generate --lens "$lens" --out-size 1280x960 --out "$work/big" 2>&1)" \
+      || fail "generate --out-size 1280x960: $out"
+    grep -q "warning: --out-size 1280x960 differs from the lens's 640x480 image" <<<"$out" \
+      || fail "no warning for a larger --out-size: $out"
+    out="$("$ldc" generate --lens "$lens" --out-size 1280x960 --alpha 0 --out "$work/big2" 2>&1)" \
+      || fail "generate --out-size --alpha: $out"
+    ! grep -q "warning: --out-size" <<<"$out" || fail "warning despite --alpha: $out"
+    # A mesh whose unquantized fit meets the bound but whose offsets are too coarse: the advice
+    # names --coef-bits, not the spacing.
+    expect_error 6 "fraction bits are the limit, not the spacing: use a larger --coef-bits" -- \
+      "$ldc" generate --lens "$lens" --mode mesh --mesh-spacing 16 --coef-bits 2 \
+      --max-coord-error 0.05 --out "$work/m"
+    # ... and a mesh too coarse for the bound still advises a smaller spacing.
+    expect_error 6 "use a smaller --mesh-spacing" -- "$ldc" generate --lens "$lens" --mode mesh \
+      --mesh-spacing 64 --max-coord-error 0.05 --out "$work/m"
+    [ ! -e "$work/m/core.json" ] || fail "a refused mesh wrote core.json"
+    echo "ok: misleading outputs"
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 exit 0
