@@ -4,7 +4,7 @@
 # CLI, and bad input gives the documented exit code and message without touching existing output.
 # Usage: test_cli.sh LDC_BINARY SOURCE_DIR WORK_DIR CASE
 set -uo pipefail
-ldc="$1"; src="$2"; work="$3"; case_name="$4"
+ldc="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; src="$2"; work="$3"; case_name="$4"
 rm -rf "$work"; mkdir -p "$work"
 lens="$src/vectors/demo/left_intrinsics.yml"
 img="$src/vectors/demo/left01.jpg"
@@ -425,7 +425,7 @@ EOF3
     # committed vectors/ and their manifest).
     "$ldc" vectors --recipe "$src/vectors/recipe.json" --out "$work/v" >"$work/vectors.txt" \
       || fail "vectors: $(cat "$work/vectors.txt")"
-    ( cd "$src/vectors" && find . -type f ! -path './demo/*' | sort ) >"$work/want.txt"
+    ( cd "$src/vectors" && find . -type f ! -path './demo/*' ! -name recipe.json | sort ) >"$work/want.txt"
     [ -s "$work/want.txt" ] || fail "no checked-in vectors found"
     while read -r f; do
       cmp -s "$src/vectors/$f" "$work/v/$f" || fail "vectors: $f differs from the checked-in file"
@@ -485,15 +485,16 @@ EOF2
     echo "ok: calibrate dots"
     ;;
   calibrate_chessboard)
-    # Five chessboard views rendered through a known Brown lens with different poses, calibrated;
-    # the lens file feeds generate.
+    # Five chessboard views rendered through the demo lens under different perspective poses
+    # (plane -> undistorted px homographies), calibrated; the lens file feeds generate.
     i=0
-    for h in "1,0,120,0,1,90,0,0,1" "0.9,0.1,150,-0.05,0.95,100,0.0002,0,1" \
-             "1.05,-0.1,90,0.08,1,80,0,0.0003,1" "0.95,0,140,0,0.9,120,-0.0002,0.0001,1" \
-             "1,0.15,100,-0.1,1.05,70,0.0001,-0.0002,1"; do
-      "$ldc" render-target --kind chessboard --lens "$lens" --grid 9x6 --pitch 1 \
-        --homography "$(awk -F, '{printf "%g,%g,%g,%g,%g,%g,%g,%g,%g", $1*40,$2*40,$3,$4*40,$5*40,$6,$7*40,$8*40,$9}' <<<"$h")" \
-        --out "$work/view$i.png" >/dev/null || fail "render-target chessboard view $i"
+    # Tilts of 0, +-25 degrees about y, 25 about x and (-22, 18) about the image centre (f = 536).
+    for h in "1,0,0,0,1,0,0,0,1" "1.6749,0,-107.985,0.253089,1.33745,-80.9884,0.00105454,0,1" \
+             "0.597049,0,64.4721,-0.151106,0.798525,48.3541,-0.00062961,0,1" \
+             "1.2334,0.311198,-74.6875,0,1.4668,-56.0157,0,0.000972494,1" \
+             "1.20467,-0.227456,-5.45246,0.140723,0.846447,-4.08934,0.000586348,-0.000710801,1"; do
+      "$ldc" render-target --kind chessboard --lens "$lens" --grid 9x6 --pitch 36 \
+        --homography "$h" --out "$work/view$i.png" >/dev/null || fail "render-target chessboard view $i"
       i=$((i + 1))
     done
     "$ldc" calibrate chessboard --pattern 9x6 --square 1 --model brown --images "$work"/view*.png \
