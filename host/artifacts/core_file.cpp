@@ -318,8 +318,13 @@ LoadedCore load_core(const std::string& path) {
       throw Error(rom_path + ": SHA-256 " + sha + " does not match core.json (" +
                       bin_rom->at("sha256").get<std::string>() + "): the ROM was modified",
                   Error::kInput);
-    const RomImage rom = rom_from_bin(bytes, fmt.word_bits);
-    core.lut = lut_from_words(rom.words, ow, oh, preset, int_bits);
+    // Errors name the ROM file (a bare "bin: size ..." did not; found by fuzzing).
+    try {
+      const RomImage rom = rom_from_bin(bytes, fmt.word_bits);
+      core.lut = lut_from_words(rom.words, ow, oh, preset, int_bits);
+    } catch (const Error& e) {
+      throw Error(rom_path + ": " + e.what(), e.code());
+    }
   } catch (const json::exception& e) {
     throw Error(path + ": malformed core file: " + e.what(), Error::kInput);
   }

@@ -86,6 +86,7 @@ cv::Mat read_filestorage_nodes(const std::string& path, bool is_x) {
     throw Error(path + ": no matrix found (expected a node named " + names[0] + ", " + names[1] +
                     " or " + names[2] + ", or any top-level opencv-matrix)",
                 Error::kInput);
+  check_matrix_size(node, text.size(), path, key);
   cv::Mat m;
   try {
     node >> m;

@@ -82,8 +82,10 @@ const json& json_object(const json& doc, const char* key, const std::string& ori
 // ---- OpenCV FileStorage
 // ----------------------------------------------------------------------------
 
-cv::Mat read_matrix(const cv::FileNode& node, const char* key, const std::string& origin) {
+cv::Mat read_matrix(const cv::FileNode& node, const char* key, const std::string& origin,
+                    std::size_t file_bytes) {
   if (node.empty() || node.isNone()) fail(origin, std::string("missing key '") + key + "'");
+  check_matrix_size(node, file_bytes, origin, key);
   cv::Mat m;
   try {
     if (node.isMap()) node >> m;
@@ -129,7 +131,7 @@ LensModel lens_from_opencv_nodes(const std::string& text, const std::string& pat
     lens.kind = *force_kind;
   }
 
-  const cv::Mat k = read_matrix(fs["camera_matrix"], "camera_matrix", path);
+  const cv::Mat k = read_matrix(fs["camera_matrix"], "camera_matrix", path, text.size());
   if (k.rows != 3 || k.cols != 3)
     fail(path, "key 'camera_matrix' must be 3x3, it is " + std::to_string(k.rows) + "x" +
                    std::to_string(k.cols));
@@ -146,7 +148,8 @@ LensModel lens_from_opencv_nodes(const std::string& text, const std::string& pat
       !std::isfinite(lens.camera.cy))
     fail(path, "key 'camera_matrix' needs finite values with fx, fy > 0");
 
-  const cv::Mat d = read_matrix(fs["distortion_coefficients"], "distortion_coefficients", path);
+  const cv::Mat d =
+      read_matrix(fs["distortion_coefficients"], "distortion_coefficients", path, text.size());
   if (d.rows != 1 && d.cols != 1)
     fail(path, "key 'distortion_coefficients' must be a vector, it is " + std::to_string(d.rows) +
                    "x" + std::to_string(d.cols));
