@@ -27,7 +27,10 @@ void check_matrix_size(const cv::FileNode& node, std::size_t file_bytes, const s
                        const std::string& key) {
   if (!node.isMap()) return;
   const cv::FileNode rows = node["rows"], cols = node["cols"];
-  if (!rows.isInt() || !cols.isInt()) return;
+  if (rows.empty() && cols.empty()) return;
+  // OpenCV reads a non-integer rows/cols as some number and allocates that (found by fuzzing).
+  if (!rows.isInt() || !cols.isInt())
+    throw Error(origin + ": key '" + key + "' must give rows and cols as integers", Error::kInput);
   const std::int64_t r = static_cast<int>(rows), c = static_cast<int>(cols);
   if (r < 0 || c < 0) return;
   if (r * c > static_cast<std::int64_t>(file_bytes))

@@ -17,8 +17,8 @@ std::string cv_reason(const cv::Exception& e);
 /// so a few bytes declaring 10^5 x 10^5 would allocate gigabytes (found by fuzzing). Every value
 /// takes at least one byte of the file, so a matrix node declaring more values than
 /// `file_bytes` is refused: ldc::Error(kInput) "<origin>: key '<key>' declares RxC values but the
-/// file has only N bytes". Nodes that are not a map with integer rows and cols pass (reading them
-/// fails with its own message).
+/// file has only N bytes", or "... must give rows and cols as integers". Nodes that are not a map,
+/// or have neither rows nor cols, pass (reading them fails with its own message).
 void check_matrix_size(const cv::FileNode& node, std::size_t file_bytes, const std::string& origin,
                        const std::string& key);
 
