@@ -213,7 +213,12 @@ void load_generator(LoadedCore& core, const json& c, const std::string& path, Pr
                 Error::kInput);
   RegisterMap map = generator_register_map(core.mode, core.gen_format, CoreRegisterValues{},
                                            &core.radial, &core.mesh);
-  regmap_load_words(map, load_bin_rom(c, path, "regs", 32).words);
+  try {  // a register count that does not match the map: name the file (found by fuzzing)
+    regmap_load_words(map, load_bin_rom(c, path, "regs", 32).words);
+  } catch (const Error& e) {
+    if (std::string(e.what()).find(path) != std::string::npos) throw;
+    throw Error(path + ": regs.bin: " + e.what(), e.code());
+  }
   for (const RegField& f : map.fields)
     if (!g.at("registers").contains(f.name) ||
         g.at("registers").at(f.name).get<std::int64_t>() != f.value)

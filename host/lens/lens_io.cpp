@@ -482,7 +482,7 @@ LensModel load_lens(const std::string& path, std::optional<LensKind> force_kind)
     json doc;
     try {
       doc = json::parse(text.begin() + static_cast<std::ptrdiff_t>(at), text.end());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number overflow
       fail(path, std::string("not valid JSON: ") + std::string(e.what()));
     }
     if (doc.is_object() && doc.contains("format")) {
