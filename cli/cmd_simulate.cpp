@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `ldc simulate`: a generated core through the cycle-level model with real video timing.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 
@@ -50,7 +51,10 @@ void add_simulate_command(CLI::App& app) {
                   "a video file; statistics of frame k -> Cho's curve -> table of frame k+1");
   cmd->add_option("--tone-out-bits", tl->out_bits, "Tone closed loop: output bits (8..12)")
       ->check(CLI::Range(8, 12));
-  cmd->callback([a, tl]() {
+  auto fail_on_stall = std::make_shared<bool>(false);
+  cmd->add_flag("--fail-on-stall", *fail_on_stall,
+                "Exit 7 if the core ever held its input (TREADY low: a sensor cannot wait)");
+  cmd->callback([a, tl, fail_on_stall]() {
     if (!tl->sequence.empty()) {
       tl->config = a->config;
       tl->input = a->input;
@@ -71,6 +75,13 @@ void add_simulate_command(CLI::App& app) {
                   Error::kHardware);
     if (r.hls_mismatch)
       throw Error("the cycle model and the HLS model differ (see the report)", Error::kHardware);
+    const auto& tp = r.report.at("throughput");
+    if (*fail_on_stall && tp.at("input_stall_cycles").get<std::uint64_t>() != 0)
+      throw Error("--fail-on-stall: the core held its input for " +
+                      std::to_string(tp.at("input_stall_cycles").get<std::uint64_t>()) +
+                      " clocks (" + std::to_string(tp.at("line_starts_held").get<std::uint64_t>()) +
+                      " line starts held): a sensor that cannot wait would lose those pixels",
+                  Error::kHardware);
   });
 }
 

@@ -229,7 +229,12 @@ void load_generator(LoadedCore& core, const json& c, const std::string& path, Pr
                 Error::kInput);
   RegisterMap map = generator_register_map(core.mode, core.gen_format, CoreRegisterValues{},
                                            &core.radial, &core.mesh);
-  regmap_load_words(map, load_bin_rom(c, path, "regs", 32).words);
+  try {  // a register count that does not match the map: name the file (found by fuzzing)
+    regmap_load_words(map, load_bin_rom(c, path, "regs", 32).words);
+  } catch (const Error& e) {
+    if (std::string(e.what()).find(path) != std::string::npos) throw;
+    throw Error(path + ": regs.bin: " + e.what(), e.code());
+  }
   for (const RegField& f : map.fields)
     if (!g.at("registers").contains(f.name) ||
         g.at("registers").at(f.name).get<std::int64_t>() != f.value)
@@ -366,8 +371,13 @@ LoadedCore load_core(const std::string& path) {
       throw Error(rom_path + ": SHA-256 " + sha + " does not match core.json (" +
                       bin_rom->at("sha256").get<std::string>() + "): the ROM was modified",
                   Error::kInput);
-    const RomImage rom = rom_from_bin(bytes, fmt.word_bits);
-    core.lut = lut_from_words(rom.words, ow, oh, preset, int_bits);
+    // Errors name the ROM file (a bare "bin: size ..." did not; found by fuzzing).
+    try {
+      const RomImage rom = rom_from_bin(bytes, fmt.word_bits);
+      core.lut = lut_from_words(rom.words, ow, oh, preset, int_bits);
+    } catch (const Error& e) {
+      throw Error(rom_path + ": " + e.what(), e.code());
+    }
   } catch (const json::exception& e) {
     throw Error(path + ": malformed core file: " + e.what(), Error::kInput);
   }

@@ -82,8 +82,10 @@ const json& json_object(const json& doc, const char* key, const std::string& ori
 // ---- OpenCV FileStorage
 // ----------------------------------------------------------------------------
 
-cv::Mat read_matrix(const cv::FileNode& node, const char* key, const std::string& origin) {
+cv::Mat read_matrix(const cv::FileNode& node, const char* key, const std::string& origin,
+                    std::size_t file_bytes) {
   if (node.empty() || node.isNone()) fail(origin, std::string("missing key '") + key + "'");
+  check_matrix_size(node, file_bytes, origin, key);
   cv::Mat m;
   try {
     if (node.isMap()) node >> m;
@@ -107,8 +109,9 @@ std::optional<int> read_int(const cv::FileStorage& fs, const char* key, const st
   return static_cast<int>(n);
 }
 
-LensModel lens_from_opencv(const std::string& text, const std::string& path,
-                           const std::string& source_format, std::optional<LensKind> force_kind) {
+LensModel lens_from_opencv_nodes(const std::string& text, const std::string& path,
+                                 const std::string& source_format,
+                                 std::optional<LensKind> force_kind) {
   cv::FileStorage fs;
   try {
     fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
@@ -128,7 +131,7 @@ LensModel lens_from_opencv(const std::string& text, const std::string& path,
     lens.kind = *force_kind;
   }
 
-  const cv::Mat k = read_matrix(fs["camera_matrix"], "camera_matrix", path);
+  const cv::Mat k = read_matrix(fs["camera_matrix"], "camera_matrix", path, text.size());
   if (k.rows != 3 || k.cols != 3)
     fail(path, "key 'camera_matrix' must be 3x3, it is " + std::to_string(k.rows) + "x" +
                    std::to_string(k.cols));
@@ -145,7 +148,8 @@ LensModel lens_from_opencv(const std::string& text, const std::string& path,
       !std::isfinite(lens.camera.cy))
     fail(path, "key 'camera_matrix' needs finite values with fx, fy > 0");
 
-  const cv::Mat d = read_matrix(fs["distortion_coefficients"], "distortion_coefficients", path);
+  const cv::Mat d =
+      read_matrix(fs["distortion_coefficients"], "distortion_coefficients", path, text.size());
   if (d.rows != 1 && d.cols != 1)
     fail(path, "key 'distortion_coefficients' must be a vector, it is " + std::to_string(d.rows) +
                    "x" + std::to_string(d.cols));
@@ -199,6 +203,18 @@ LensModel lens_from_opencv(const std::string& text, const std::string& path,
   if (const std::optional<int> flags = read_int(fs, "flags", path))
     lens.provenance["flags"] = *flags;
   return lens;
+}
+
+// OpenCV's node accessors assert (cv::Exception) on a document of the wrong shape, e.g. fs[key]
+// when the top level is a sequence: every such case is a malformed file, not an internal error
+// (found by fuzzing, testbench/fuzz/corpus/lens).
+LensModel lens_from_opencv(const std::string& text, const std::string& path,
+                           const std::string& source_format, std::optional<LensKind> force_kind) {
+  try {
+    return lens_from_opencv_nodes(text, path, source_format, force_kind);
+  } catch (const cv::Exception& e) {
+    fail(path, "OpenCV FileStorage cannot read it: " + cv_reason(e));
+  }
 }
 
 // ---- discorpy text
@@ -466,7 +482,7 @@ LensModel load_lens(const std::string& path, std::optional<LensKind> force_kind)
     json doc;
     try {
       doc = json::parse(text.begin() + static_cast<std::ptrdiff_t>(at), text.end());
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number overflow
       fail(path, std::string("not valid JSON: ") + std::string(e.what()));
     }
     if (doc.is_object() && doc.contains("format")) {
