@@ -556,6 +556,7 @@ EOF3
       --config "$work/core/core.json" --timing 640x480p60 --report "$work/sim.json"
     [ ! -e "$work/sim.json" ] || fail "a refused simulate wrote its report"
     echo "ok: wide core"
+    ;;
   coords)
     # `coords` writes the generator's exact fixed-point coordinates as float TIFFs; fed back as an
     # external map they quantize to the same LUT words (oracle: the round trip, lut.bin equal).

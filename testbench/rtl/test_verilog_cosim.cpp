@@ -21,6 +21,7 @@
 #include "host/artifacts/core_file.h"
 #include "host/flows/vectors.h"
 #include "host/hw/lut.h"
+#include "host/sim/hls_model.h"
 #include "host/util/file_util.h"
 #include "host/util/image_io.h"
 #include "rtl/cosim/cosim_run.h"
@@ -169,8 +170,15 @@ TEST_P(VerilogVector, EqualsModelCycleForCycleAndExpectedOutput) {
   vc.core = load_core((dir / "core.json").string());
   ASSERT_TRUE(vc.core.pixel.has_value());
   vc.input = read_image((dir / "input.png").string());
-  vc.expected = frame_from_hex(read_file_text((dir / "expected.hex").string()), vc.core.lut.width,
-                               vc.core.lut.height, pixel_kind_name(*vc.core.pixel));
+  if (vc.core.tone && !vc.core.tone_bypass) {
+    // A tone case's expected.hex is the curve's output, and rtl/ has no tone stage: the core's
+    // own output is checked against the HLS model of the core (test_golden_vectors replays the
+    // curve through the HLS and cycle-level tone stages).
+    vc.expected = run_hls_model(vc.input, *vc.core.pixel, vc.core.lut, vc.core.regs).image;
+  } else {
+    vc.expected = frame_from_hex(read_file_text((dir / "expected.hex").string()), vc.core.lut.width,
+                                 vc.core.lut.height, pixel_kind_name(*vc.core.pixel));
+  }
   const bool cv = vc.core.lut.format.preset == Preset::kOpenCV;
   switch (*vc.core.pixel) {
     case PixelKind::kMono8:

@@ -151,6 +151,10 @@ TEST_P(VectorOracle, OutputWithinDerivedBoundOfF64Reference) {
   const std::int64_t outside = f.core.lut.format.outside_raw;
   const int ch = f.expected.channels();
   const int bits = pixel_bits(*f.core.pixel);
+  // A tone stage in use: expected.hex is the curve's output (the pre-tone bound is carried
+  // through the table); a bypassed curve leaves the corrected samples as they are.
+  const CoreTone* tone = f.core.tone && !f.core.tone_bypass ? &*f.core.tone : nullptr;
+  double worst_tone_excess = 0;
   std::size_t bad = 0, bad_tight = 0;
   std::ostringstream first;
   double worst_err = 0, worst_apriori = 0, worst_tight = 0;
@@ -164,6 +168,21 @@ TEST_P(VectorOracle, OutputWithinDerivedBoundOfF64Reference) {
         const double ref = f.reference.ptr<double>(v)[u * ch + c];
         const int out = sample(f.expected, v, u, c);
         const double err = std::fabs(out - ref);
+        // A tone case's output is T(pre), pre the corrected sample: pre is an integer within the
+        // bound b of ref, so out must be one of T(k) for those k (the bound carried through the
+        // table, no monotonicity assumed). Its error is its distance from that set's range.
+        auto excess = [&](double b) {
+          if (!tone) return err - b;
+          const int lo = std::max(0, static_cast<int>(std::ceil(ref - b - 1e-9)));
+          const int hi = std::min((1 << bits) - 1, static_cast<int>(std::floor(ref + b + 1e-9)));
+          if (lo > hi) return 1e9;
+          int tmin = tone->table[static_cast<std::size_t>(lo)], tmax = tmin;
+          for (int k = lo; k <= hi; ++k) {
+            tmin = std::min<int>(tmin, tone->table[static_cast<std::size_t>(k)]);
+            tmax = std::max<int>(tmax, tone->table[static_cast<std::size_t>(k)]);
+          }
+          return out < tmin ? tmin - out : (out > tmax ? out - tmax : 0.0);
+        };
         // No source position (NaN map entry): the border value, exactly.
         const double apriori = exact.valid(i)
                                    ? local_bound(f.input, c, f.border, x, y,
@@ -173,6 +192,17 @@ TEST_P(VectorOracle, OutputWithinDerivedBoundOfF64Reference) {
         if (exact.valid(i) && !coded_outside) {
           const double dx = std::fabs(used.x[i] - x), dy = std::fabs(used.y[i] - y);
           tight = local_bound(f.input, c, f.border, x, y, dx, dy);
+        }
+        if (tone) {
+          const double ea = excess(apriori), et = excess(tight);
+          worst_tone_excess = std::max({worst_tone_excess, ea, et});
+          if (ea > 1e-9 && bad++ < 8)
+            first << "  (" << u << "," << v << ") ch" << c << ": out " << out << " not T(k) for k "
+                  << "within " << apriori << " of ref " << ref << "\n";
+          if (et > 1e-9 && bad_tight++ < 8)
+            first << "  (" << u << "," << v << ") ch" << c << ": out " << out << " not T(k) for k "
+                  << "within the tight bound " << tight << " of ref " << ref << "\n";
+          continue;
         }
         if (err > worst_err) {
           worst_err = err;
@@ -199,6 +229,16 @@ TEST_P(VectorOracle, OutputWithinDerivedBoundOfF64Reference) {
       e_max =
           std::max({e_max, apriori_error(f.core, exact.x[i]), apriori_error(f.core, exact.y[i])});
   const double scalar = e_max * 2.0 * ((1 << bits) - 1) + 0.5;
+  if (tone) {
+    std::printf(
+        "%s: tone output, every sample T(k) for k within the bound of f64 (worst excess "
+        "%.4f)\n",
+        name.c_str(), worst_tone_excess);
+    EXPECT_EQ(bad + bad_tight, 0u) << name << ": " << bad << " samples beyond the a-priori bound, "
+                                   << bad_tight << " beyond the tight bound; first:\n"
+                                   << first.str();
+    return;
+  }
   std::printf("%s: max |out - f64| %.4f (scalar bound %.4f) at %s\n", name.c_str(), worst_err,
               scalar, worst_where.c_str());
   EXPECT_LE(worst_err, scalar) << name;
