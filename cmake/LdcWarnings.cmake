@@ -34,4 +34,14 @@ endif()
 add_library(ldc_project INTERFACE)
 add_library(ldc::project ALIAS ldc_project)
 target_link_libraries(ldc_project INTERFACE ldc_warnings ldc_sanitize)
+# Each test is its own process (gtest_discover_tests), so process start-up is a real part of the
+# test run. Debian's OpenCV modules bring some 250 shared libraries (GDAL, GStreamer, FFmpeg) that
+# a binary using only core/imgproc never calls; --as-needed keeps only the libraries a binary
+# references. In the sanitizer tree the executables are also linked without PIE: its instrumented
+# binaries carry about two million relative relocations that the loader would otherwise apply at
+# every start. Measured on test_lut_core --gtest_list_tests under ASan: 0.6 -> 0.1 CPU-s per start.
+target_link_options(ldc_project INTERFACE "LINKER:--as-needed")
+if(LDC_SANITIZE)
+  target_link_options(ldc_project INTERFACE $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
+endif()
 target_compile_features(ldc_project INTERFACE cxx_std_17)
