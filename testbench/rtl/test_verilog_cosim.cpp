@@ -38,6 +38,7 @@
 #include "rtl/cosim/cosim_run.h"
 #include "rtl_model/rtl_runner.h"
 #include "testbench/rtl_model/commit_timing_case.h"
+#include "testbench/rtl_model/gen_switch_case.h"
 
 namespace ldc {
 namespace {
@@ -736,6 +737,37 @@ TEST(VerilogCosim, CommitAtTheStartOfFrameClock) {
       EXPECT_EQ(rtl.status, model.status);
       EXPECT_EQ(rtl.first_pixel, model.first_pixel);
     }
+}
+
+// A radial-table write in the SOF clock (and one before and after) with a COMMIT pending, the
+// case of RtlGenerators.RadialTableWriteInTheSofClockGoesToTheInactiveBank
+// (testbench/rtl_model/gen_switch_case.h) on the Verilated rgb8 radial core in lockstep with the
+// cycle model (every port every clock; the first mismatching clock is reported), and every frame
+// against the HLS model with the table that frame must use.
+TEST(VerilogCosim, RadialTableWriteInTheSofClock) {
+  namespace gs = rtl::gen_switch;
+  const gs::RadialCase rc = gs::radial_case();
+  for (int offset : {-1, 0, 1}) {
+    const gs::Outcome<Rgb8Radial> o = gs::run_radial<Rgb8Radial, PixelRgb8>(rc, offset);
+    const std::string e = gs::check_radial<PixelRgb8>(rc, o, offset);
+    EXPECT_TRUE(e.empty()) << "table write at SOF " << (offset >= 0 ? "+" : "") << offset << ":\n"
+                           << e;
+  }
+}
+
+// A mesh spacing change that changes the node count between frames in flight, the case of
+// RtlGenerators.MeshNodeCountChangeBetweenFramesInFlight on the Verilated mono8 opencv mesh core
+// in lockstep with the cycle model, and every frame against the HLS model.
+TEST(VerilogCosim, MeshNodeCountChangeInFlight) {
+  namespace gs = rtl::gen_switch;
+  const gs::MeshCase mc = gs::mesh_case();
+  for (std::uint32_t seed : {31u, 32u}) {
+    SCOPED_TRACE("out_ready random:0.8:" + std::to_string(seed) + ", mesh TVALID p = 0.9 seed " +
+                 std::to_string(seed + 1));
+    const gs::Outcome<Mono8CvMesh> o = gs::run_mesh<Mono8CvMesh, PixelMono8>(mc, seed);
+    const std::string e = gs::check_mesh<PixelMono8>(mc, o);
+    EXPECT_TRUE(e.empty()) << "seed " << seed << ":\n" << e;
+  }
 }
 
 // The register file: shadow writes without COMMIT never take effect, COMMIT applies at the next

@@ -27,6 +27,7 @@
 #include "rtl_model/rtl_drivers.h"
 #include "rtl_model/rtl_runner.h"
 #include "rtl_model/rtl_timing.h"
+#include "testbench/rtl_model/gen_switch_case.h"
 
 namespace ldc {
 namespace {
@@ -358,6 +359,40 @@ TEST(RtlGenerators, CommitMidFrameAppliesAtTheNextFrameOnly) {
   count_diff(t.frame(0), a, "frame 0 (A)");
   count_diff(t.frame(1), a, "frame 1 (A: COMMIT written during it)");
   count_diff(t.frame(2), b, "frame 2 (B)");
+}
+
+// A radial-table write in the clock that accepts a SOF taking a COMMIT (and one clock before and
+// after), table B committed and pending (testbench/rtl_model/gen_switch_case.h). Oracle: the HLS
+// model with the table each frame must use by docs/rtl-model.md, "Register-file timing" (-1:
+// frames A, B + X, B + X; 0 and +1: A, B, A + X); the co-simulation runs the same case in
+// VerilogCosim.RadialTableWriteInTheSofClock.
+TEST(RtlGenerators, RadialTableWriteInTheSofClockGoesToTheInactiveBank) {
+  namespace gs = rtl::gen_switch;
+  using Core = rtl::RtlCore<PixelRgb8, hw::PrecisionDefault>;
+  const gs::RadialCase rc = gs::radial_case();
+  for (int offset : {-1, 0, 1}) {
+    const gs::Outcome<Core> o = gs::run_radial<Core, PixelRgb8>(rc, offset);
+    const std::string e = gs::check_radial<PixelRgb8>(rc, o, offset);
+    EXPECT_TRUE(e.empty()) << "table write at SOF " << (offset >= 0 ? "+" : "") << offset << ":\n"
+                           << e;
+  }
+}
+
+// A mesh spacing change that changes the node count (13 x 10 -> 7 x 6 -> 13 x 10 nodes) between
+// back-to-back frames, the next frame's nodes streamed while the previous one is still being
+// corrected, random output backpressure and s_axis_mesh gaps (seed printed). Oracle: the HLS
+// model with each frame's spacing and nodes; the co-simulation runs the same case in
+// VerilogCosim.MeshNodeCountChangeInFlight.
+TEST(RtlGenerators, MeshNodeCountChangeBetweenFramesInFlight) {
+  namespace gs = rtl::gen_switch;
+  using Core = rtl::RtlCore<PixelMono8, hw::PrecisionOpenCV>;
+  const gs::MeshCase mc = gs::mesh_case();
+  for (std::uint32_t seed : {31u, 32u}) {
+    std::printf("MeshNodeCountChangeBetweenFramesInFlight: seed %u\n", seed);
+    const gs::Outcome<Core> o = gs::run_mesh<Core, PixelMono8>(mc, seed);
+    const std::string e = gs::check_mesh<PixelMono8>(mc, o);
+    EXPECT_TRUE(e.empty()) << "seed " << seed << ":\n" << e;
+  }
 }
 
 // ----- mesh stream
