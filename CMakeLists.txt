@@ -46,7 +46,6 @@ if(LDC_BUILD_BENCHMARKS)
 endif()
 
 enable_testing()
-include(GoogleTest)
 
 if(LDC_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LDC_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")

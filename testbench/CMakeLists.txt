@@ -25,7 +25,17 @@ function(ldc_test path)
   add_executable(${name} ${path}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} ldc::hls ldc_test_base)
   target_precompile_headers(${name} REUSE_FROM ldc_test_pch)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # One ctest per test suite, discovered after each build (cmake/LdcSuiteTests.cmake says why).
+  set(suites ${CMAKE_CURRENT_BINARY_DIR}/${name}_suites.cmake)
+  add_custom_command(TARGET ${name} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${name}> -DOUT=${suites} -DTIMEOUT=900
+            -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/LdcSuiteTests.cmake
+    BYPRODUCTS ${suites} VERBATIM)
+  set(include_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_include.cmake)
+  file(WRITE ${include_file}
+       "if(EXISTS \"${suites}\")\n  include(\"${suites}\")\nelse()\n"
+       "  add_test(${name}_NOT_BUILT ${name}_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${include_file})
 endfunction()
 
 ldc_test(hls/test_ap_fixed_systemc ldc::hls)
