@@ -41,6 +41,13 @@ target_link_libraries(ldc_project INTERFACE ldc_warnings ldc_sanitize)
 # binaries carry about two million relative relocations that the loader would otherwise apply at
 # every start. Measured on test_lut_core --gtest_list_tests under ASan: 0.6 -> 0.1 CPU-s per start.
 target_link_options(ldc_project INTERFACE "LINKER:--as-needed")
+# lld instead of GNU ld: it links the same objects about five times faster (measured on bin/ldc,
+# Release: 1.8 -> 0.3 CPU-s), and each tree links some fifty executables, the sanitizer tree's of
+# up to 190 MB. scripts/setup installs it; without it the default linker is used.
+find_program(LDC_LLD ld.lld)
+if(LDC_LLD)
+  target_link_options(ldc_project INTERFACE -fuse-ld=lld)
+endif()
 if(LDC_SANITIZE)
   target_link_options(ldc_project INTERFACE $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:-no-pie>)
 endif()
