@@ -105,6 +105,7 @@ module ldc_core_top #(
   localparam int HALF_COLS = (MAX_WIDTH + 1) / 2;
   localparam int BANK_DEPTH = HALF_ROWS * HALF_COLS;
   localparam int BANK_AW = $clog2(BANK_DEPTH);
+  localparam int SLOT_W = (HALF_ROWS > 1) ? $clog2(HALF_ROWS) : 1;  // a bank slot, 0..HALF_ROWS-1
   localparam int MOD2H = 2 * HALF_ROWS;  // absolute rows mod this give parity and slot
   localparam int TM_W = $clog2(MOD2H + 1);
   localparam int FD = FRAME_FIFO_DEPTH;
@@ -301,7 +302,7 @@ module ldc_core_top #(
   logic [3:0] s2_id;
   logic [WB-1:0] s2_inv_ax, s2_inv_ay;  // UQ1.B: 1 - w
   logic a_re[4];  // stage A: bank k is read, from slot a_slot[k], column pair a_chalf[k]
-  logic [TM_W-1:0] a_slot[4];
+  logic [SLOT_W-1:0] a_slot[4];
   logic [DW-1:0] a_chalf[4];
   // Line-buffer ports.
   logic bank_we[4], bank_re[4];
@@ -309,7 +310,7 @@ module ldc_core_top #(
   logic [WORD-1:0] bank_wdata, bank_q[4];
   // Registered line-buffer write (one clock after the framing decides it).
   logic wq_valid, wq_rp;
-  logic [TM_W-1:0] wq_slot;
+  logic [SLOT_W-1:0] wq_slot;
   logic [DW-1:0] wq_col;
   logic [WORD-1:0] wq_data;
   // After the issue (A): R1, R2 bank reads, H1, H2 horizontal pass, V1, V2 vertical pass.
@@ -406,7 +407,7 @@ module ldc_core_top #(
   logic [3:0] s2_id_d;
   logic [WB-1:0] s2_inv_ax_d, s2_inv_ay_d;
   logic a_re_d[4];
-  logic [TM_W-1:0] a_slot_d[4];
+  logic [SLOT_W-1:0] a_slot_d[4];
   logic [DW-1:0] a_chalf_d[4];
 
   // Temporaries of the next-state logic.
@@ -1089,7 +1090,7 @@ module ldc_core_top #(
         tap_col = s1_x0 + PW'(bdx);
         tap_col_half = DW'(tap_col >>> 1);
         a_re_d[k] = readable[bdy] && s1_inside[{bdy, bdx}];
-        a_slot_d[k] = amod[bdy] >> 1;
+        a_slot_d[k] = SLOT_W'(amod[bdy] >> 1);
         a_chalf_d[k] = tap_col_half;
       end
       if (late) begin
@@ -1201,25 +1202,40 @@ module ldc_core_top #(
       cnt_d[i] = (i == C_IN_STALL) ? cnt_now[i] : sat_add(cnt_now[i], cnt_inc[i]);
   end
 
+  // Start word of bank slot s, s x HALF_COLS, as a table of constants built at elaboration and
+  // indexed by the registered slot. Why not the product: HALF_COLS is not a power of two in
+  // 1920-wide builds (960), and slot x HALF_COLS on the five bank ports became five DSP48E2
+  // without a pipeline register between the stage-A / wq_* registers and the RAM address pins.
+  // The table is a ROM of HALF_ROWS entries (SLOT_W <= 6 address bits: one LUT6 level per
+  // address bit; 7 with MUXF7 for more than 128 rows), so this path is a LUT and the column add
+  // and needs no register: no clock is added, the latency and the cycle model are unchanged. Not
+  // in the issue stage either, which is already the long path. A column field of 2^k words
+  // (concatenated slot and column) would need no add but costs block RAM (960 -> 1024 words).
+  function automatic logic [BANK_AW-1:0] slot_base(input logic [SLOT_W-1:0] s);
+    slot_base = '0;
+    for (int i = 0; i < HALF_ROWS; i++)
+      if (s == SLOT_W'(i)) slot_base = BANK_AW'(i * HALF_COLS);
+  endfunction
+
   // Line-buffer write port: the open line's bank pair, one pixel per clock, registered (the
   // write lands one clock after the framing decides it, as the reads land one clock after their
   // issue: the pair keeps the read/write order the cycle model checks).
   always_ff @(posedge ap_clk) begin
     wq_valid <= ap_rst_n && wr;
     wq_rp <= w_rp_d;
-    wq_slot <= w_amod_d >> 1;
+    wq_slot <= SLOT_W'(w_amod_d >> 1);
     wq_col <= wcol;
     wq_data <= wval;
   end
   always_comb begin
     for (int k = 0; k < 4; k++)
       bank_we[k] = wq_valid && (1'(k >> 1) == wq_rp) && (1'(k & 1) == wq_col[0]);
-    bank_waddr = BANK_AW'(32'(wq_slot) * HALF_COLS + (32'(wq_col) >> 1));
+    bank_waddr = slot_base(wq_slot) + BANK_AW'(wq_col[DW-1:1]);
     bank_wdata = wq_data;
     // Stage A: the issue's slot and column pair, registered, address the banks.
     for (int k = 0; k < 4; k++) begin
       bank_re[k] = a_re[k];
-      bank_raddr[k] = BANK_AW'(32'(a_slot[k]) * HALF_COLS + 32'(a_chalf[k]));
+      bank_raddr[k] = slot_base(a_slot[k]) + BANK_AW'(a_chalf[k]);
     end
   end
 
