@@ -738,6 +738,53 @@ TEST(VerilogCosim, CommitAtTheStartOfFrameClock) {
     }
 }
 
+// Full-width lines (W = kMaxWidth): each bank slot holds ceil(kMaxWidth/2) column pairs, so only
+// a 2048-wide frame uses a slot's last pair. The LUT reads integer coordinates at the first and
+// last column pairs of rows that share their banks with rows two apart (resident together with
+// N = 8), so a bank address that lets one slot's last pair reach the next slot's first one (a
+// base table off by one) overwrites pixels still to be read. Oracles: the cycle model (every
+// port, every clock) and the source pixel itself (integer coordinates: the tap, weight 0 on the
+// others).
+TEST(VerilogCosim, FullWidthLinesKeepEverySlotsLastColumnPair) {
+  constexpr int kW = hw::kMaxWidth, kH = 8, kOutW = 6, kOutH = kH - 1;
+  constexpr std::uint32_t kSeed = 77;
+  SCOPED_TRACE("pixel seed " + std::to_string(kSeed));
+  std::mt19937 rng(kSeed);
+  std::vector<Tdata> px(static_cast<std::size_t>(kW * kH));
+  for (auto& p : px) p = static_cast<Tdata>(rng() & 0xFFu);
+  CosimStimulus<Mono8> s;
+  s.frames = {frame_of<Mono8>(px, kW, kH), frame_of<Mono8>(px, kW, kH)};
+  constexpr int kF = PrecisionDefault::kCoordFracBits;
+  constexpr int kCoordBits = hw::LutFormat<PrecisionDefault>::kCoordBits;
+  const std::uint64_t mask = (std::uint64_t{1} << kCoordBits) - 1;
+  const int cols[kOutW] = {0, 1, kW - 2, kW - 3, 2, kW / 2};
+  for (int v = 0; v < kOutH; ++v)
+    for (int u = 0; u < kOutW; ++u)
+      s.lut_words.push_back(((static_cast<std::uint64_t>(cols[u]) << kF) & mask) |
+                            (((static_cast<std::uint64_t>(v) << kF) & mask) << kCoordBits));
+  s.lut_frames = 2;
+  s.out_width = kOutW;
+  s.out_height = kOutH;
+  s.regs = {kW, kH, kOutW, kOutH, 8, 4, 0};
+  s.out_ready = rtl::parse_ready_pattern("random:0.7:" + std::to_string(kSeed));
+  const CosimOutcome<Mono8> r = rtl::run_cosim(s);
+  expect_lockstep(r, "full-width lines");
+  ASSERT_EQ(r.frames.size(), 2u);
+  for (const auto& f : r.frames) {
+    ASSERT_EQ(f.size(), static_cast<std::size_t>(kOutW * kOutH));
+    int bad = 0;
+    for (int v = 0; v < kOutH; ++v)
+      for (int u = 0; u < kOutW; ++u) {
+        const Tdata want = px[static_cast<std::size_t>(v * kW + cols[u])];
+        const Tdata got = f[static_cast<std::size_t>(v * kOutW + u)];
+        if (got != want && bad++ < 5)
+          ADD_FAILURE() << "output (" << u << ", " << v << ") = source (" << cols[u] << ", " << v
+                        << "): got " << int{got} << " want " << int{want};
+      }
+    EXPECT_EQ(bad, 0);
+  }
+}
+
 // The register file: shadow writes without COMMIT never take effect, COMMIT applies at the next
 // SOF, byte strobes, CLEAR, W1C status, SLVERR on read-only, unmapped and misaligned addresses.
 TEST(VerilogCosim, RegisterFileAccesses) {
