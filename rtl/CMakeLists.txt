@@ -115,8 +115,8 @@ if(verilator_FOUND)
                      ${LDC_RTL_PIPELINE_SOURCES})
     # The iCE40 place-and-route wrapper of scripts/synth (the core at its 320 x 8 opencv build).
     add_test(NAME Rtl.VerilatorLintIce40Top
-             COMMAND ${VERILATOR_BIN} --lint-only -Wall -sv --top-module ldc_ice40_pnr_top
-                     ${LDC_RTL_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/synth/ldc_ice40_pnr_top.sv)
+             COMMAND ${VERILATOR_BIN} --lint-only -Wall -sv --top-module ldc_ice40_top ${LDC_RTL_SOURCES}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/synth/ldc_ice40_top.sv)
   endif()
 endif()
 if(verilator_FOUND AND LDC_RTL_COSIM)
