@@ -4,7 +4,8 @@
 # `ctest -R '^Suite\.'` selects a suite as it would with one ctest per test.
 # Why per suite and not per test: every test binary starts the OpenCV shared libraries it links
 # (up to ~250 with GDAL, GStreamer, FFmpeg); under AddressSanitizer that start-up costs about
-# 0.8 CPU-s per process, which for a test per process was a fifth of the sanitizer test run.
+# 0.8 CPU-s per process, paid some 600 times with a process per test. Measured on a fresh clone
+# (with the link changes of cmake/LdcWarnings.cmake): the ASan ctest run 547 -> 313 s.
 # Inputs: EXE, OUT, TIMEOUT, WORKDIR.
 execute_process(COMMAND "${EXE}" --gtest_list_tests
                 WORKING_DIRECTORY "${WORKDIR}"
@@ -16,16 +17,14 @@ endif()
 # are indented by two spaces.
 string(REGEX MATCHALL "\n[A-Za-z_][A-Za-z0-9_/]*\\." heads "\n${listing}")
 set(content "")
-set(count 0)
 foreach(head IN LISTS heads)
   string(STRIP "${head}" suite)
   string(APPEND content
          "add_test([=[${suite}*]=] [=[${EXE}]=] [=[--gtest_filter=${suite}*]=])\n"
          "set_tests_properties([=[${suite}*]=] PROPERTIES TIMEOUT ${TIMEOUT} "
          "WORKING_DIRECTORY [=[${WORKDIR}]=])\n")
-  math(EXPR count "${count} + 1")
 endforeach()
-if(count EQUAL 0)
+if(NOT heads)
   message(FATAL_ERROR "${EXE} --gtest_list_tests listed no test suite:\n${listing}")
 endif()
 file(WRITE "${OUT}.tmp" "${content}")
