@@ -409,6 +409,10 @@ RtlRunResult run_core(const std::vector<cv::Mat>& frames, const QuantizedLut& lu
   res.status.cycles = hs.read_reg(kRegCycles);
   res.stats = hs.core.stats();
   res.cycles = hs.core.cycle();
+  // The other counters and evidence registers (dropped beats .. generator latency), read back
+  // after the figures above so that a lockstep core (the co-simulation) compares them as well:
+  // the read data port is compared every clock, and only registers that are read are seen.
+  for (std::uint32_t a = kRegDroppedBeats; a <= kRegGenLatency; a += 4) hs.read_reg(a);
   res.source_stall_cycles = hs.video.stall_cycles();
   res.framing_errors += hs.sink.framing_errors();
   res.lut_words_left = use_gen ? hs.mesh.words_left() : hs.lut.words_left();
