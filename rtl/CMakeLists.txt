@@ -129,19 +129,27 @@ if(verilator_FOUND AND LDC_RTL_COSIM)
   # golden vector), all in one library so the Verilator runtime is linked once. -O1 and one
   # thread: the build stays cheap on two cores.
   add_library(ldc_verilog STATIC)
+  # ldc_verilate(name bits channels frac weight [mode [-Gcapacity ...]]): arguments after the
+  # mode are further Verilog parameters (the capacity of a build other than the package maxima).
   function(ldc_verilate name bits channels frac weight)
     set(mode 0)
+    set(extra ${ARGN})
     if(ARGC GREATER 5)
       set(mode ${ARGV5})
+      list(POP_FRONT extra)
     endif()
     verilate(ldc_verilog PREFIX Vldc_${name} TOP_MODULE ldc_core_top
              SOURCES ${LDC_RTL_SOURCES}
              VERILATOR_ARGS -O1 -Wno-fatal --x-assign 0 --x-initial 0
                             -GPIXEL_BITS=${bits} -GCHANNELS=${channels}
                             -GCOORD_FRAC=${frac} -GWEIGHT_BITS=${weight} -GMODE=${mode}
+                            ${extra}
              OPT_FAST -O1 OPT_SLOW -O0 OPT_GLOBAL -O1)
   endfunction()
   ldc_verilate(mono8_default 8 1 11 11)
+  # The synthesized hd64_mono8_default capacity (scripts/synth): 1920 wide, 64 rows, so the bank
+  # addressing is co-simulated at the 960-word slot stride of the 1920-wide builds too.
+  ldc_verilate(mono8_default_hd64 8 1 11 11 0 -GMAX_WIDTH=1920 -GMAX_ROWS=64)
   ldc_verilate(mono8_opencv 8 1 5 5)
   ldc_verilate(rgb8_default 8 3 11 11)
   ldc_verilate(rgb8_opencv 8 3 5 5)

@@ -84,6 +84,8 @@ CosimOutcome<Core> run_cosim(const CosimStimulus<Core>& s) {
   CosimOutcome<Core> out;
   RtlParams params;
   params.coord_source = Core::kCoordSource;
+  params.max_width = Core::kRtlMaxWidth;
+  params.max_line_rows = Core::kRtlMaxLineRows;
   Harness<Core> hs(params, s.timing, s.out_width, s.out_height, s.out_ready);
   const std::vector<std::uint32_t> readback =
       cosim_readback_registers(s.gen_fields.size(), s.gen_table.size());

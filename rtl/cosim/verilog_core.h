@@ -35,23 +35,26 @@ class CosimMismatch : public std::runtime_error {
   std::uint64_t cycle_;
 };
 
-template <class V, class Px, class Precision, CoordSource kSource = CoordSource::kLutStream>
+template <class V, class Px, class Precision, CoordSource kSource = CoordSource::kLutStream,
+          int kMaxWidth = hw::kMaxWidth, int kMaxLineRows = hw::kMaxLineRows>
 class VerilogCore : public V {
  public:
   using Pack = PixelPack<Px>;
   using Tdata = typename Pack::Tdata;
   using LutData = typename UintOf<hw::LutFormat<Precision>::kWordBits>::type;
 
-  /// The RTL's FIFO depths and MODE are Verilog parameters fixed at Verilation (the defaults of
-  /// RtlParams, coordinate source kSource); std::invalid_argument if `params` asks for others.
+  /// The RTL's FIFO depths, capacity and MODE are Verilog parameters fixed at Verilation (the
+  /// defaults of RtlParams but MAX_WIDTH = kMaxWidth and MAX_ROWS = kMaxLineRows, coordinate
+  /// source kSource); std::invalid_argument if `params` asks for others.
   explicit VerilogCore(const RtlParams& params = RtlParams()) {
     const RtlParams d;
     if (params.lut_fifo_depth != d.lut_fifo_depth || params.out_fifo_depth != d.out_fifo_depth ||
-        params.frame_fifo_depth != d.frame_fifo_depth || params.max_line_rows != d.max_line_rows ||
-        params.max_width != d.max_width || params.max_height != d.max_height ||
+        params.frame_fifo_depth != d.frame_fifo_depth || params.max_line_rows != kMaxLineRows ||
+        params.max_width != kMaxWidth || params.max_height != d.max_height ||
         params.coord_source != kSource)
       throw std::invalid_argument(
-          "the Verilated RTL is built with the default RtlParams and its own coordinate source");
+          "the Verilated RTL is built with the default RtlParams (its own capacity) and its own "
+          "coordinate source");
     this->ap_clk = 0;
     this->ap_rst_n = 1;
     this->eval();
@@ -70,18 +73,22 @@ class VerilogCore : public V {
   std::uint64_t cycle_ = 0;
 };
 
-template <class V, class Px, class Precision, CoordSource kSource = CoordSource::kLutStream>
+template <class V, class Px, class Precision, CoordSource kSource = CoordSource::kLutStream,
+          int kMaxWidth = hw::kMaxWidth, int kMaxLineRows = hw::kMaxLineRows>
 class LockstepCore : public RtlCore<Px, Precision> {
   using Model = RtlCore<Px, Precision>;
+  using Rtl = VerilogCore<V, Px, Precision, kSource, kMaxWidth, kMaxLineRows>;
 
  public:
   using Pixel = Px;
   using Prec = Precision;
   static constexpr CoordSource kCoordSource = kSource;
+  static constexpr int kRtlMaxWidth = kMaxWidth;        ///< the build's MAX_WIDTH
+  static constexpr int kRtlMaxLineRows = kMaxLineRows;  ///< the build's MAX_ROWS
   explicit LockstepCore(const RtlParams& params = RtlParams()) : Model(params), rtl_(params) {}
 
   void tick() {
-    VerilogCore<V, Px, Precision, kSource>& v = rtl_;
+    Rtl& v = rtl_;
     v.ap_rst_n = this->ap_rst_n;
     v.s_axis_video_tvalid = this->s_axis_video_tvalid;
     v.s_axis_video_tdata = this->s_axis_video_tdata;
@@ -139,7 +146,7 @@ class LockstepCore : public RtlCore<Px, Precision> {
   std::uint64_t clocks_compared() const { return checked_; }
 
  private:
-  VerilogCore<V, Px, Precision, kSource> rtl_;
+  Rtl rtl_;
   std::uint64_t checked_ = 0, reads_ = 0;
 };
 

@@ -19,6 +19,7 @@
 #include "Vldc_mono12_default_mesh.h"
 #include "Vldc_mono12_opencv.h"
 #include "Vldc_mono8_default.h"
+#include "Vldc_mono8_default_hd64.h"
 #include "Vldc_mono8_default_mesh.h"
 #include "Vldc_mono8_default_poly.h"
 #include "Vldc_mono8_default_radial.h"
@@ -50,6 +51,9 @@ using rtl::CosimStimulus;
 
 using Mono8 = rtl::LockstepCore<Vldc_mono8_default, PixelMono8, PrecisionDefault>;
 using Mono8Cv = rtl::LockstepCore<Vldc_mono8_opencv, PixelMono8, PrecisionOpenCV>;
+// The hd64_mono8_default capacity of scripts/synth (MAX_WIDTH 1920, MAX_ROWS 64).
+using Mono8Hd64 = rtl::LockstepCore<Vldc_mono8_default_hd64, PixelMono8, PrecisionDefault,
+                                    rtl::CoordSource::kLutStream, 1920, 64>;
 using Rgb8 = rtl::LockstepCore<Vldc_rgb8_default, PixelRgb8, PrecisionDefault>;
 using Rgb8Cv = rtl::LockstepCore<Vldc_rgb8_opencv, PixelRgb8, PrecisionOpenCV>;
 using Mono10 = rtl::LockstepCore<Vldc_mono10_default, PixelMono10, PrecisionDefault>;
@@ -770,22 +774,25 @@ TEST(VerilogCosim, MeshNodeCountChangeInFlight) {
   }
 }
 
-// Full-width lines (W = kMaxWidth): each bank slot holds ceil(kMaxWidth/2) column pairs, so only
-// a 2048-wide frame uses a slot's last pair. The LUT reads integer coordinates at the first and
-// last column pairs of rows that share their banks with rows two apart (resident together with
-// N = 8), so a bank address that lets one slot's last pair reach the next slot's first one (a
-// base table off by one) overwrites pixels still to be read. Oracles: the cycle model (every
-// port, every clock) and the source pixel itself (integer coordinates: the tap, weight 0 on the
-// others).
-TEST(VerilogCosim, FullWidthLinesKeepEverySlotsLastColumnPair) {
-  constexpr int kW = hw::kMaxWidth, kH = 8, kOutW = 6, kOutH = kH - 1;
-  constexpr std::uint32_t kSeed = 77;
-  SCOPED_TRACE("pixel seed " + std::to_string(kSeed));
-  std::mt19937 rng(kSeed);
+// Full-width lines (W = the build's MAX_WIDTH): each bank slot holds ceil(MAX_WIDTH/2) column
+// pairs, so only a full-width frame uses a slot's last pair. The LUT reads integer coordinates at
+// the first and last column pairs of rows that share their banks with rows two apart (resident
+// together with N = 8), so a bank address that lets one slot's last pair reach the next slot's
+// first one (a base table off by one) overwrites pixels still to be read. Oracles: the cycle
+// model (every port, every clock) and the source pixel itself (integer coordinates: the tap,
+// weight 0 on the others). kH rows: every slot of the build is written at least once.
+template <class Core>
+void expect_full_width_lines_keep_last_pairs(int kH, std::uint32_t seed) {
+  const int kW = Core::kRtlMaxWidth;
+  constexpr int kOutW = 6;
+  const int kOutH = kH - 1;
+  SCOPED_TRACE("build " + std::to_string(kW) + " x " + std::to_string(Core::kRtlMaxLineRows) +
+               " rows, pixel seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
   std::vector<Tdata> px(static_cast<std::size_t>(kW * kH));
   for (auto& p : px) p = static_cast<Tdata>(rng() & 0xFFu);
-  CosimStimulus<Mono8> s;
-  s.frames = {frame_of<Mono8>(px, kW, kH), frame_of<Mono8>(px, kW, kH)};
+  CosimStimulus<Core> s;
+  s.frames = {frame_of<Core>(px, kW, kH), frame_of<Core>(px, kW, kH)};
   constexpr int kF = PrecisionDefault::kCoordFracBits;
   constexpr int kCoordBits = hw::LutFormat<PrecisionDefault>::kCoordBits;
   const std::uint64_t mask = (std::uint64_t{1} << kCoordBits) - 1;
@@ -798,8 +805,8 @@ TEST(VerilogCosim, FullWidthLinesKeepEverySlotsLastColumnPair) {
   s.out_width = kOutW;
   s.out_height = kOutH;
   s.regs = {kW, kH, kOutW, kOutH, 8, 4, 0};
-  s.out_ready = rtl::parse_ready_pattern("random:0.7:" + std::to_string(kSeed));
-  const CosimOutcome<Mono8> r = rtl::run_cosim(s);
+  s.out_ready = rtl::parse_ready_pattern("random:0.7:" + std::to_string(seed));
+  const CosimOutcome<Core> r = rtl::run_cosim(s);
   expect_lockstep(r, "full-width lines");
   ASSERT_EQ(r.frames.size(), 2u);
   for (const auto& f : r.frames) {
@@ -815,6 +822,17 @@ TEST(VerilogCosim, FullWidthLinesKeepEverySlotsLastColumnPair) {
       }
     EXPECT_EQ(bad, 0);
   }
+}
+
+// The package maxima: 2048 wide, slot stride 1024 (a power of two).
+TEST(VerilogCosim, FullWidthLinesKeepEverySlotsLastColumnPair) {
+  expect_full_width_lines_keep_last_pairs<Mono8>(8, 77);
+}
+
+// The synthesized hd64_mono8_default capacity: 1920 wide, 64 rows, slot stride 960 (the
+// slot_base table of the 1920-wide builds, not a power of two); 66 rows use all 32 slots.
+TEST(VerilogCosim, Hd64BuildKeepsEverySlotsLastColumnPair) {
+  expect_full_width_lines_keep_last_pairs<Mono8Hd64>(66, 78);
 }
 
 // The register file: shadow writes without COMMIT never take effect, COMMIT applies at the next
