@@ -148,8 +148,10 @@ if(verilator_FOUND AND LDC_RTL_COSIM)
   endfunction()
   ldc_verilate(mono8_default 8 1 11 11)
   # The synthesized hd64_mono8_default capacity (scripts/synth): 1920 wide, 64 rows, so the bank
-  # addressing is co-simulated at the 960-word slot stride of the 1920-wide builds too.
+  # addressing is co-simulated at the 960-word slot stride of the 1920-wide builds too,
   ldc_verilate(mono8_default_hd64 8 1 11 11 0 -GMAX_WIDTH=1920 -GMAX_ROWS=64)
+  # and hd236_mono8_default (the 1080p barrel plan: 118 slots, a 7-bit slot index).
+  ldc_verilate(mono8_default_hd236 8 1 11 11 0 -GMAX_WIDTH=1920 -GMAX_ROWS=236)
   ldc_verilate(mono8_opencv 8 1 5 5)
   ldc_verilate(rgb8_default 8 3 11 11)
   ldc_verilate(rgb8_opencv 8 3 5 5)

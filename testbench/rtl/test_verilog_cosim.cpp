@@ -19,6 +19,7 @@
 #include "Vldc_mono12_default_mesh.h"
 #include "Vldc_mono12_opencv.h"
 #include "Vldc_mono8_default.h"
+#include "Vldc_mono8_default_hd236.h"
 #include "Vldc_mono8_default_hd64.h"
 #include "Vldc_mono8_default_mesh.h"
 #include "Vldc_mono8_default_poly.h"
@@ -54,6 +55,9 @@ using Mono8Cv = rtl::LockstepCore<Vldc_mono8_opencv, PixelMono8, PrecisionOpenCV
 // The hd64_mono8_default capacity of scripts/synth (MAX_WIDTH 1920, MAX_ROWS 64).
 using Mono8Hd64 = rtl::LockstepCore<Vldc_mono8_default_hd64, PixelMono8, PrecisionDefault,
                                     rtl::CoordSource::kLutStream, 1920, 64>;
+// And of hd236_mono8_default (MAX_ROWS 236: 118 slots, a 7-bit slot index).
+using Mono8Hd236 = rtl::LockstepCore<Vldc_mono8_default_hd236, PixelMono8, PrecisionDefault,
+                                     rtl::CoordSource::kLutStream, 1920, 236>;
 using Rgb8 = rtl::LockstepCore<Vldc_rgb8_default, PixelRgb8, PrecisionDefault>;
 using Rgb8Cv = rtl::LockstepCore<Vldc_rgb8_opencv, PixelRgb8, PrecisionOpenCV>;
 using Mono10 = rtl::LockstepCore<Vldc_mono10_default, PixelMono10, PrecisionDefault>;
@@ -833,6 +837,12 @@ TEST(VerilogCosim, FullWidthLinesKeepEverySlotsLastColumnPair) {
 // slot_base table of the 1920-wide builds, not a power of two); 66 rows use all 32 slots.
 TEST(VerilogCosim, Hd64BuildKeepsEverySlotsLastColumnPair) {
   expect_full_width_lines_keep_last_pairs<Mono8Hd64>(66, 78);
+}
+
+// hd236_mono8_default: stride 960 over 118 slots (the slot table indexed by 7 bits); 238 rows
+// use them all.
+TEST(VerilogCosim, Hd236BuildKeepsEverySlotsLastColumnPair) {
+  expect_full_width_lines_keep_last_pairs<Mono8Hd236>(238, 79);
 }
 
 // The register file: shadow writes without COMMIT never take effect, COMMIT applies at the next
