@@ -9,6 +9,7 @@
 #include "hls/ldc_core.h"
 #include "hls_stream.h"
 #include "host/sim/heap_line_buffer.h"
+#include "host/sim/video_beat.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -77,17 +78,8 @@ typename Px::Tdata source_tdata(const cv::Mat& src, int u, int v) {
 template <class Core>
 void push_source_row(const cv::Mat& src, int v, hls::stream<typename Core::Beat>& s) {
   using Px = typename Core::Px;
-  for (int u = 0; u < src.cols; ++u) {
-    typename Core::Beat b;
-    b.data = source_tdata<Px>(src, u, v);
-    b.keep = -1;
-    b.strb = -1;
-    b.user = (u == 0 && v == 0) ? 1 : 0;
-    b.last = (u == src.cols - 1) ? 1 : 0;
-    b.id = 0;
-    b.dest = 0;
-    s.write(b);
-  }
+  for (int u = 0; u < src.cols; ++u)
+    s.write(video_beat<typename Core::Beat>(source_tdata<Px>(src, u, v), u, v, src.cols));
 }
 
 /// The LUT row as the core's words: each raw coordinate in Core's Q{I}.{F} field (a LUT of

@@ -9,6 +9,7 @@
 #include "hls/ldc_core.h"
 #include "hls_stream.h"
 #include "host/hw/coord_modes.h"
+#include "host/sim/video_beat.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -27,17 +28,8 @@ HlsRun run_core(const cv::Mat& src, const QuantizedLut& lut, const CoreRegisters
   hls::stream<typename Core::LutWord> s_lut("s_lut");
   hls::stream<Beat> m_video("m_video");
   for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      Beat b;
-      b.data = src.at<std::uint8_t>(v, u);
-      b.keep = -1;
-      b.strb = -1;
-      b.user = (u == 0 && v == 0) ? 1 : 0;
-      b.last = (u == w - 1) ? 1 : 0;
-      b.id = 0;
-      b.dest = 0;
-      s_video.write(b);
-    }
+    for (int u = 0; u < w; ++u)
+      s_video.write(video_beat<Beat>(src.at<std::uint8_t>(v, u), u, v, w));
   for (const std::uint64_t word : lut_words(lut)) s_lut.write(typename Core::LutWord(word));
   CoreConfig<PixelMono8> cfg;
   cfg.in_width = w;

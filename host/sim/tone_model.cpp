@@ -6,6 +6,7 @@
 
 #include "hls/ldc_tone.h"
 #include "host/hw/lut.h"
+#include "host/sim/video_beat.h"
 #include "host/util/error.h"
 
 namespace ldc {
@@ -52,17 +53,8 @@ void check_image(const cv::Mat& img, const char* what) {
 template <class Px>
 void feed(const cv::Mat& img, hls::stream<VideoBeat<Px>>& s) {
   for (int v = 0; v < img.rows; ++v)
-    for (int u = 0; u < img.cols; ++u) {
-      VideoBeat<Px> b;
-      b.data = tdata_of<Px>(img, u, v);
-      b.keep = -1;
-      b.strb = -1;
-      b.user = (u == 0 && v == 0) ? 1 : 0;
-      b.last = u == img.cols - 1 ? 1 : 0;
-      b.id = 0;
-      b.dest = 0;
-      s.write(b);
-    }
+    for (int u = 0; u < img.cols; ++u)
+      s.write(video_beat<VideoBeat<Px>>(tdata_of<Px>(img, u, v), u, v, img.cols));
 }
 
 template <class PxIn, int kOut, bool kPerCh, bool kHost>

@@ -7,23 +7,15 @@
 #include <opencv2/core.hpp>
 
 #include "hls/ldc_types.h"
+#include "host/sim/video_beat.h"
 
 namespace ldc {
 
 template <class Beat, class Stream>
 void write_mono8_frame(const cv::Mat& src, Stream& s) {
   for (int v = 0; v < src.rows; ++v)
-    for (int u = 0; u < src.cols; ++u) {
-      Beat b;
-      b.data = src.at<std::uint8_t>(v, u);
-      b.keep = -1;
-      b.strb = -1;
-      b.user = (u == 0 && v == 0) ? 1 : 0;
-      b.last = u == src.cols - 1 ? 1 : 0;
-      b.id = 0;
-      b.dest = 0;
-      s.write(b);
-    }
+    for (int u = 0; u < src.cols; ++u)
+      s.write(video_beat<Beat>(src.at<std::uint8_t>(v, u), u, v, src.cols));
 }
 
 /// Input and output w x h, the plan's rows and latency, border value `border`.
