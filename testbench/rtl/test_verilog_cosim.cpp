@@ -778,6 +778,21 @@ TEST(VerilogCosim, MeshNodeCountChangeInFlight) {
   }
 }
 
+// Random spacings and node grids (the draws of RtlGenerators.MeshNodeCountChangeOverRandomSpacings,
+// seeds 901-906) on the Verilated core in lockstep with the cycle model.
+TEST(VerilogCosim, MeshNodeCountChangeOverRandomSpacings) {
+  namespace gs = rtl::gen_switch;
+  const int max_delta = std::min(hw::kMeshMaxLog2 - gs::mesh_case().a.mesh.log2_spacing, 3);
+  for (std::uint32_t seed = 901; seed <= 906; ++seed) {
+    const gs::MeshDraw d = gs::mesh_draw(seed, max_delta);
+    SCOPED_TRACE(d.what);
+    const gs::MeshCase mc = gs::mesh_case(d.delta, d.oi, d.oj, d.swap);
+    const gs::Outcome<Mono8CvMesh> o = gs::run_mesh<Mono8CvMesh, PixelMono8>(mc, seed);
+    const std::string e = gs::check_mesh<PixelMono8>(mc, o);
+    EXPECT_TRUE(e.empty()) << d.what << ":\n" << e;
+  }
+}
+
 // Full-width lines (W = the build's MAX_WIDTH): each bank slot holds ceil(MAX_WIDTH/2) column
 // pairs, so only a full-width frame uses a slot's last pair. The LUT reads integer coordinates at
 // the first and last column pairs of rows that share their banks with rows two apart (resident

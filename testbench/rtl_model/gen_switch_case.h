@@ -23,9 +23,11 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host/artifacts/core_file.h"
@@ -238,37 +240,67 @@ std::string check_radial(const RadialCase& rc, const Outcome<Core>& o, int offse
 // ----- mesh -----------------------------------------------------------------------------------
 
 struct MeshCase {
-  LoadedCore a, b;  ///< spacing m (the vector's) and m + 1 (its nodes subsampled)
+  LoadedCore a, b;  ///< frames 0 and 2 use a, frame 1 b: spacings m and m + delta (or swapped)
   cv::Mat input;
 };
 
-inline MeshCase mesh_case() {
+/// The opencv mesh vector's core (spacing m) and a coarser one of spacing m + delta (delta >= 1,
+/// at most hw::kMeshMaxLog2): node (i, j) of the coarser mesh takes the vector's node
+/// (f i + oi, f j + oj), f = 2^delta, clamped to the grid, so its displacements stay within the
+/// range the vector's line-buffer plan covers. `swap` makes the coarse mesh frames 0 and 2.
+/// The default is the directed case (m + 1, no offset).
+inline MeshCase mesh_case(int delta = 1, int oi = 0, int oj = 0, bool swap = false) {
   MeshCase c;
   const std::string dir = vector_dir("mono8_mesh_barrel_opencv");
   c.a = load_core(dir + "/core.json");
   c.input = read_image(dir + "/input.png");
   const MeshParams& ma = c.a.mesh;
   if (c.a.mode != CoordMode::kMesh) throw std::runtime_error(dir + ": not a mesh core");
+  if (delta < 1 || ma.log2_spacing + delta > hw::kMeshMaxLog2)
+    throw std::runtime_error("mesh case: spacing 2^" + std::to_string(ma.log2_spacing + delta) +
+                             " is outside the mesh generator's range");
+  const int f = 1 << delta;
   c.b = c.a;
   MeshParams& mb = c.b.mesh;
-  mb.log2_spacing = ma.log2_spacing + 1;
+  mb.log2_spacing = ma.log2_spacing + delta;
   mb.cols = mesh_cols(ma.out_width, mb.log2_spacing);
   mb.rows = mesh_rows(ma.out_height, mb.log2_spacing);
   mb.dx.clear();
   mb.dy.clear();
   for (int j = 0; j < mb.rows; ++j)
     for (int i = 0; i < mb.cols; ++i) {
-      const std::size_t s = static_cast<std::size_t>(std::min(2 * j, ma.rows - 1) * ma.cols +
-                                                     std::min(2 * i, ma.cols - 1));
+      const std::size_t s = static_cast<std::size_t>(std::min(f * j + oj, ma.rows - 1) * ma.cols +
+                                                     std::min(f * i + oi, ma.cols - 1));
       mb.dx.push_back(ma.dx[s]);
       mb.dy.push_back(ma.dy[s]);
     }
   if (mb.rows * mb.cols == ma.rows * ma.cols)
     throw std::runtime_error("mesh case: the spacings must give different node counts");
+  if (swap) std::swap(c.a, c.b);
   return c;
 }
 
-/// Frames 0, 1, 2 with spacings m, m + 1, m (COMMITs after frames 0 and 1 start).
+/// A random mesh case: delta in 1..3 (within hw::kMeshMaxLog2), offsets in [0, 2^delta), swap;
+/// `what` says which, for the failure message.
+struct MeshDraw {
+  int delta = 1, oi = 0, oj = 0;
+  bool swap = false;
+  std::string what;
+};
+inline MeshDraw mesh_draw(std::uint32_t seed, int max_delta) {
+  std::mt19937 rng(seed);
+  MeshDraw d;
+  d.delta = 1 + static_cast<int>(rng() % static_cast<std::uint32_t>(max_delta));
+  d.oi = static_cast<int>(rng() % (1u << d.delta));
+  d.oj = static_cast<int>(rng() % (1u << d.delta));
+  d.swap = (rng() & 1u) != 0;
+  d.what = "seed " + std::to_string(seed) + ": spacing +" + std::to_string(d.delta) +
+           ", node offset (" + std::to_string(d.oi) + ", " + std::to_string(d.oj) + ")" +
+           (d.swap ? ", coarse mesh first" : ", vector mesh first");
+  return d;
+}
+
+/// Frames 0, 1, 2 with meshes a, b, a (COMMITs after frames 0 and 1 start).
 template <class Core, class Px>
 Outcome<Core> run_mesh(const MeshCase& mc, std::uint32_t seed) {
   Outcome<Core> o;
@@ -327,7 +359,7 @@ Outcome<Core> run_mesh(const MeshCase& mc, std::uint32_t seed) {
 
 /// Every check of a mesh run (empty if it passed): a clean run, every node word read, frame 1's
 /// nodes read while frame 0 was still being output, and frames 0..2 equal to the HLS model with
-/// spacings m, m + 1, m.
+/// meshes a, b, a.
 template <class Px, class Core>
 std::string check_mesh(const MeshCase& mc, const Outcome<Core>& o) {
   std::string e;

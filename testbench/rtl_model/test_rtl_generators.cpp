@@ -395,6 +395,23 @@ TEST(RtlGenerators, MeshNodeCountChangeBetweenFramesInFlight) {
   }
 }
 
+// The same switch over random spacings and node grids (mesh_draw: spacing m + 1..3 subsampled at
+// a random node offset, either mesh first), random output backpressure and node TVALID.
+TEST(RtlGenerators, MeshNodeCountChangeOverRandomSpacings) {
+  namespace gs = rtl::gen_switch;
+  using Core = rtl::RtlCore<PixelMono8, hw::PrecisionOpenCV>;
+  const int max_delta = hw::kMeshMaxLog2 - gs::mesh_case().a.mesh.log2_spacing;
+  ASSERT_GE(max_delta, 1);
+  for (std::uint32_t seed = 901; seed <= 916; ++seed) {
+    const gs::MeshDraw d = gs::mesh_draw(seed, std::min(max_delta, 3));
+    std::printf("MeshNodeCountChangeOverRandomSpacings: %s\n", d.what.c_str());
+    const gs::MeshCase mc = gs::mesh_case(d.delta, d.oi, d.oj, d.swap);
+    const gs::Outcome<Core> o = gs::run_mesh<Core, PixelMono8>(mc, seed);
+    const std::string e = gs::check_mesh<PixelMono8>(mc, o);
+    EXPECT_TRUE(e.empty()) << d.what << ":\n" << e;
+  }
+}
+
 // ----- mesh stream
 // --------------------------------------------------------------------------------
 
