@@ -92,11 +92,22 @@ class StreamRig {
     f.edit = std::move(edit);
     h_.video.add_frame(std::move(f));
   }
-  /// Runs to idle; fails the test if that takes more than kMaxClocks (a deadlock).
+  /// Runs to idle; fails the test if that takes more than kMaxClocks (a deadlock). Then reads
+  /// STATUS and every counter and evidence register over AXI4-Lite: with a lockstep core (the
+  /// Verilog build of this file) RDATA is compared on each read, so the RTL's flags and counts
+  /// after every broken stream are checked against the model's, not only its ports. The reads
+  /// come after `clocks()` is taken; stats() and flags() are the model's, unchanged by a read.
   void run() {
     const std::uint64_t start = h_.core.cycle();
     ASSERT_TRUE(h_.run_until_idle(kMaxClocks)) << "no progress after " << kMaxClocks << " clocks";
     clocks_ = h_.core.cycle() - start;
+    read_back();
+  }
+  /// STATUS, every counter and evidence register, read over AXI4-Lite (see run()).
+  void read_back() {
+    h_.read_reg(rtl::kRegStatus);
+    for (std::uint32_t a = rtl::kRegScheduleViolations; a <= rtl::kRegGenLatency; a += 4)
+      h_.read_reg(a);
   }
   std::uint32_t flags() const { return h_.core.status_flags(); }
   rtl::RtlStats stats() const { return h_.core.stats(); }
@@ -614,6 +625,7 @@ void run_fault_seed(std::uint32_t seed) {
   std::printf("  -> %zu frames out in %llu clocks, %s\n", rig.frames_out(),
               static_cast<unsigned long long>(rig.harness().core.cycle() - start),
               rtl::status_names(flags).c_str());
+  rig.read_back();  // the Verilog build compares the RTL's registers here
 
   EXPECT_EQ(rig.framing_errors(), 0u) << "seed " << seed;
   int outputs = 0;
