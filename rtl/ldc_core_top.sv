@@ -411,7 +411,7 @@ module ldc_core_top #(
   logic [DW-1:0] a_chalf_d[4];
 
   // Temporaries of the next-state logic.
-  logic in_acc, lut_acc, out_acc, rows_pending, frame_was_open, sol, can_row;
+  logic in_acc, lut_acc, out_acc, rows_pending, frame_was_open, sol, can_row, col_last, row_last;
   logic [31:0] wmask, rdv;
   logic [1:0] rresp_v;
   logic [15:0] addr;
@@ -789,6 +789,8 @@ module ldc_core_top #(
     frame_was_open = in_frame_open;
     can_row = !rows_pending;
     t_mod_inc = (t_mod == TM_W'(MOD2H - 1)) ? '0 : t_mod + 1'b1;
+    col_last = in_col == in_w - 1'b1;
+    row_last = in_row == in_h - 1'b1;
     case (in_state)
       S_ROW:
       if (in_acc) begin
@@ -866,7 +868,7 @@ module ldc_core_top #(
       end
     endcase
     // A beat at a line start (gap) or frame start (no frame open).
-    if (b_go && in_state_d == S_GAP) begin
+    if (b_go && in_state == S_GAP) begin
       if (b_user) begin
         flags_d = flags_d | ST_LINES_MISSING;
         cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
@@ -897,7 +899,7 @@ module ldc_core_top #(
       if (!b_user) begin
         if (b_from_hold) hold_valid_d = 1'b0;
         cnt_inc[C_DROPPED] = cnt_inc[C_DROPPED] + 4'd1;
-        if (in_state_d == S_WAIT_SOF && !drop_run) begin
+        if ((in_state == S_WAIT_SOF || in_state == S_DROP_EOL) && !drop_run) begin
           // Right after a frame's last line (within two line periods) they are extra lines,
           // otherwise a frame without its SOF.
           drop_run_d = 1'b1;
@@ -985,7 +987,7 @@ module ldc_core_top #(
       // in_w, not in_w_d: the first pixel of a frame (the only clock where they differ) is
       // column 0 of a line of at least 2 (the capacity check), never the last; the compare then
       // starts at registers, not behind the SOF's active-set select.
-      if (!do_start_frame && in_col_d == in_w - 1'b1) begin
+      if (!do_start_row && col_last) begin
         if (!b_last) begin
           flags_d = flags_d | ST_EOL_MISSING;
           cnt_inc[C_STREAM_ERR] = cnt_inc[C_STREAM_ERR] + 4'd1;
@@ -1008,11 +1010,11 @@ module ldc_core_top #(
       wval = in_border;
       // The column written is the last (in_w: no border write in a frame-start clock); compared
       // before the increment, so no adder sits in front of the compare.
-      if (in_col_d == in_w - 1'b1) do_finish = 1'b1;
+      if (!do_start_row && col_last) do_finish = 1'b1;
       in_col_d = in_col_d + 1'b1;
     end
     if (do_finish) begin
-      if (in_row_d == in_h - 1'b1) begin  // (no line ends in a frame-start clock: see above)
+      if (row_last) begin  // (no line ends in a row-start clock: see above)
         in_frame_open_d = 1'b0;
         fill_rest_d = 1'b0;
         in_state_d = drop_eol_d ? S_DROP_EOL : S_WAIT_SOF;
