@@ -984,9 +984,9 @@ module ldc_core_top #(
       wcol = in_col_d;
       wval = unpack(b_data);
       cnt_inc[C_IN_PIXELS] = cnt_inc[C_IN_PIXELS] + 4'd1;
-      // in_w, not in_w_d: the first pixel of a frame (the only clock where they differ) is
-      // column 0 of a line of at least 2 (the capacity check), never the last; the compare then
-      // starts at registers, not behind the SOF's active-set select.
+      // col_last is in_col == in_w - 1 from registers. A row start (frame start included) makes
+      // this column 0, never the last: in_w >= 2 once a frame has passed the capacity check,
+      // 0 before. So the test needs neither in_col_d nor the SOF's in_w_d select.
       if (!do_start_row && col_last) begin
         if (!b_last) begin
           flags_d = flags_d | ST_EOL_MISSING;
@@ -1008,8 +1008,8 @@ module ldc_core_top #(
       wr = 1'b1;
       wcol = in_col_d;
       wval = in_border;
-      // The column written is the last (in_w: no border write in a frame-start clock); compared
-      // before the increment, so no adder sits in front of the compare.
+      // The column written is the last: compared before the increment, from registers as above
+      // (a row start writes column 0), so no adder or select sits in front of the compare.
       if (!do_start_row && col_last) do_finish = 1'b1;
       in_col_d = in_col_d + 1'b1;
     end
